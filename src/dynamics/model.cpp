@@ -189,8 +189,16 @@ StateVector Model::make_state(const InitialCondition& ic, const Controls& u) con
   }
   StateVector x = StateVector::Zero(state_count_);
   pack_rigid_body(s, x);
-  controls_.init_states(u, x);
+  settle_extra_states(0.0, u, x);
   return x;
+}
+
+void Model::settle_extra_states(double t, const Controls& u, StateVector& x) const {
+  controls_.init_states(u, x);
+  const FlightCondition fc = calc_flight_condition(t, x, u, FlightConditionDetail::dynamics);
+  for (const auto& c : components_) {
+    c->init_states(fc, u, x);
+  }
 }
 
 }  // namespace uavdyn

@@ -200,4 +200,11 @@ void MotorPropeller::calc_state_derivative(const FlightCondition& fc, const Cont
   xdot[state_offset()] = (op.motor_torque - op.torque) / p_.rotor_inertia;
 }
 
+void MotorPropeller::init_states(const FlightCondition& fc, const Controls& u, StateVector& x) const {
+  (void)u;
+  if (p_.rotor_dynamics) {
+    x[state_offset()] = calc_rotor_speed_quasi_static(fc);
+  }
+}
+
 }  // namespace uavdyn

@@ -76,8 +76,12 @@ class Model {
   int turbulence_offset() const { return turbulence_offset_; }
 
   /// State vector from an initial condition; the actuators start settled at the commands u, the
-  /// components' extra states at 0.
+  /// components' extra states at their steady values (settle_extra_states), the turbulence
+  /// filters at 0.
   StateVector make_state(const InitialCondition& ic, const Controls& u = Controls{}) const;
+  /// Sets the actuator states of x to the limited commands u and each component's extra states
+  /// to their steady values at (t, x, u) (ForceComponent::init_states); leaves the rest of x.
+  void settle_extra_states(double t, const Controls& u, StateVector& x) const;
 
  private:
   RigidBody body_;

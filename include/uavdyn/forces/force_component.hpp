@@ -39,6 +39,11 @@ class ForceComponent {
     (void)fc, (void)u, (void)x, (void)xdot;
   }
 
+  /// Sets this component's extra states in x to their steady values at fc and u (for initial
+  /// conditions and trim guesses; default: leaves them as they are).
+  virtual void init_states(const FlightCondition& fc, const Controls& u, StateVector& x) const {
+    (void)fc, (void)u, (void)x;
+  }
   /// Index of this component's first extra state; set once when the model is assembled.
   void set_state_offset(int offset) { state_offset_ = offset; }
   int state_offset() const { return state_offset_; }

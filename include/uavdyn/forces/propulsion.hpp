@@ -175,6 +175,8 @@ class MotorPropeller final : public ForceComponent {
   /// gives 0: the rotor does not turn backwards (friction holds it, as the quasi-static clamp does).
   void calc_state_derivative(const FlightCondition& fc, const Controls& u, const StateVector& x,
                              StateVector& xdot) const override;
+  /// With rotor_dynamics, sets Omega to calc_rotor_speed_quasi_static(fc), its equilibrium.
+  void init_states(const FlightCondition& fc, const Controls& u, StateVector& x) const override;
 
   /// The operating point that calc_wrench uses (and logs should use): with rotor_dynamics Omega is
   /// max(x[state_offset()], 0), and at Omega <= 0 a motor torque below the propeller's is raised

@@ -297,6 +297,20 @@ TEST(MotorPropeller, RotorStateSettlesOnQuasiStaticSpeed) {
   }
 }
 
+// init_states starts the rotor at its balance: the torque imbalance there is zero (to the
+// rounding of the balance, 1e-13 N m over J = 0.002 kg m^2).
+TEST(MotorPropeller, InitStatesSetsTheBalanceSpeed) {
+  MotorPropeller prop{with_rotor_state()};
+  prop.set_state_offset(kOffset);
+  const FlightCondition fc = make_fc(kRho, kCase2Va, kCase2Throttle);
+  StateVector x = state_with_speed(0.0);
+  prop.init_states(fc, Controls{}, x);
+  EXPECT_NEAR(x[kOffset], 657.85, 0.01);  // the balance speed quoted above
+  StateVector xdot = StateVector::Zero(kOffset + 1);
+  prop.calc_state_derivative(fc, Controls{}, x, xdot);
+  EXPECT_NEAR(xdot[kOffset], 0.0, 1e-9);
+}
+
 TEST(MotorPropeller, RotorStateDoesNotTurnBackwards) {
   MotorPropeller prop{with_rotor_state()};
   prop.set_state_offset(kOffset);
