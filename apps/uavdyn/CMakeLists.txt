@@ -1,5 +1,6 @@
 # The uavdyn command-line tool: main.cpp plus one file per subcommand.
+find_package(nlohmann_json 3 REQUIRED)
 file(GLOB UAVDYN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(uavdyn_cli ${UAVDYN_CLI_SOURCES})
 set_target_properties(uavdyn_cli PROPERTIES OUTPUT_NAME uavdyn RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-target_link_libraries(uavdyn_cli PRIVATE uavdyn CLI11::CLI11 fmt::fmt uavdyn_warnings)
+target_link_libraries(uavdyn_cli PRIVATE uavdyn CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json uavdyn_warnings)

@@ -23,5 +23,7 @@ void register_frames_demo_command(CLI::App& app);
 
 /// sim: flies a scenario file and writes its CSV log (cmd_sim.cpp).
 void register_sim_command(CLI::App& app);
+/// trim: the steady flight of an airframe (cmd_trim.cpp).
+void register_trim_command(CLI::App& app);
 
 }  // namespace uavdyn::cli

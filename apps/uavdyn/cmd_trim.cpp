@@ -1,0 +1,31 @@
+// uavdyn trim AIRFRAME --airspeed-mps 25 ...: the steady flight of an airframe.
+#include <cstdio>
+#include <memory>
+
+#include "commands.hpp"
+#include "trim_options.hpp"
+
+namespace uavdyn::cli {
+
+void register_trim_command(CLI::App& app) {
+  auto* sub = app.add_subcommand("trim", "trim an airframe in steady flight (straight, climbing, turning)");
+  auto options = std::make_shared<TrimCliOptions>();
+  add_trim_options(sub, *options);
+  set_action(sub, [options]() {
+    const Model model = build_trim_model(*options);
+    const TrimSpec spec = make_trim_spec(*options);
+    const TrimResult r = trim(model, spec);
+    if (options->json) {
+      std::printf("%s\n", trim_json(r, spec).dump(2).c_str());
+    } else {
+      print_trim_table(stdout, options->airframe, r, spec);
+    }
+    if (!r.converged) {
+      std::fprintf(stderr, "error: the trim did not converge: %s\n", r.message.c_str());
+      return 1;
+    }
+    return 0;
+  });
+}
+
+}  // namespace uavdyn::cli

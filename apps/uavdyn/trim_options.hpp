@@ -1,0 +1,49 @@
+#pragma once
+// The options shared by `uavdyn trim` and `uavdyn linearize`: the airframe, the flight condition
+// and the environment; and the trim's report, as a table and as JSON.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "uavdyn/analysis/trim.hpp"
+#include "uavdyn/dynamics/model.hpp"
+
+namespace uavdyn::cli {
+
+struct TrimCliOptions {
+  std::string airframe;
+  double airspeed_mps = 25.0;
+  double gamma_deg = 0.0;
+  std::string radius_m = "inf";
+  double altitude_m = 100.0;
+  double heading_deg = 0.0;
+  std::vector<double> wind_ned_mps;
+  std::optional<double> density_kgpm3;
+  std::optional<double> gravity_mps2;
+  std::string earth = "flat";
+  double lat_deg = 0.0;
+  double lon_deg = 0.0;
+  std::string hold = "auto";           ///< auto | roll | sideslip
+  std::vector<std::string> holds;      ///< NAME=VALUE (CLI units)
+  std::vector<std::string> frees;      ///< NAME or NAME=GUESS
+  bool json = false;
+};
+
+/// Adds the options to `sub`, writing into `o` (which must outlive the parse).
+void add_trim_options(CLI::App* sub, TrimCliOptions& o);
+
+/// The model of the airframe in the options' environment (throws ConfigError).
+Model build_trim_model(const TrimCliOptions& o);
+/// The trim spec of the options (throws ConfigError for a bad --hold or --free).
+TrimSpec make_trim_spec(const TrimCliOptions& o);
+
+/// The trim's JSON object: converged, the variables in rad, the controls, the residuals, the
+/// state with its names.
+nlohmann::ordered_json trim_json(const TrimResult& r, const TrimSpec& spec);
+/// The readable table of a trim.
+void print_trim_table(std::FILE* out, const std::string& airframe, const TrimResult& r, const TrimSpec& spec);
+
+}  // namespace uavdyn::cli
