@@ -11,6 +11,7 @@
 #include "uavdyn/sim/integrators.hpp"
 #include "uavdyn/sim/simulator.hpp"
 #include "uavdyn/io/scenario.hpp"
+#include "uavdyn/io/scenario_start.hpp"
 #include "uavdyn/sim/control_timeline.hpp"
 #include "uavdyn/env/turbulence.hpp"
 
@@ -118,9 +119,9 @@ void BM_AerosondeRk4Step(benchmark::State& state) {
   const uavdyn::Scenario sc =
       uavdyn::load_scenario(std::string(UAVDYN_SOURCE_DIR) + "/examples/aerosonde/doublet_in_turbulence.yaml");
   const Model model = uavdyn::build_model(sc);
-  const uavdyn::ControlTimeline timeline(sc.controls);
-  const Controls u = timeline.at(0.0);
-  StateVector x = model.make_state(sc.initial, u);
+  const uavdyn::ScenarioStart start = uavdyn::make_scenario_start(sc, model);  // from its trim
+  const Controls u = uavdyn::ControlTimeline(start.controls).at(0.0);
+  StateVector x = start.state;
   uavdyn::TurbulenceNoise source(1);
   std::array<double, 6> noise = source.draw(0.01);
   const auto f = [&](double tt, const StateVector& xx, StateVector& xd) { model.calc_derivative(tt, xx, u, noise, xd); };

@@ -43,6 +43,9 @@ void bind_io(py::module_& m) {
                      "run settings (SimSettings), by reference: scenario.simulation.duration_s = 5 changes "
                      "this scenario")
       .def_readonly("output_file", &Scenario::output_file, "key output.file as written ('' when absent)")
+      .def_readwrite("component_forces", &Scenario::component_forces,
+                     "key output.component_forces: the log also holds each component's force and moment "
+                     "(Fx_aero_N ... Fz_gravity_N)")
       .def_property_readonly("earth_model",
                              [](const Scenario& s) { return s.earth.kind == EarthKind::flat ? "flat" : "ellipsoidal"; },
                              "'flat' (state position p_NoBo_N) or 'ellipsoidal' (state position p_EoBo_E, ECEF)")

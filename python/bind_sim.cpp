@@ -14,6 +14,7 @@
 #include "bindings.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/io/scenario.hpp"
+#include "uavdyn/io/scenario_start.hpp"
 #include "uavdyn/sim/control_timeline.hpp"
 #include "uavdyn/sim/log_columns.hpp"
 #include "uavdyn/sim/simulator.hpp"
@@ -59,25 +60,34 @@ py::list names_list(const std::vector<std::string>& names) {
 /// simulate() of a scenario: the log as one (samples, columns) array and the outcome.
 py::dict simulate_scenario(const Scenario& scenario, const py::object& controls) {
   const Model model = build_model(scenario);
-  const std::vector<std::string> columns = log_column_names(model);
+  const LogOptions log_options{scenario.component_forces};  // key output.component_forces
+  const std::vector<std::string> columns = log_column_names(model, log_options);
   const std::size_t n_columns = columns.size();
   std::vector<double> rows;
   rows.reserve(expected_rows(scenario.simulation) * n_columns);
   const SampleSink sink = [&](const FlightCondition& fc, const StateVector& x) {
     const std::size_t at = rows.size();
     rows.resize(at + n_columns);
-    fill_log_row(model, fc, x, rows.data() + at);
+    fill_log_row(model, fc, x, rows.data() + at, log_options);
   };
   SimResult result;
+  // The initial state (from the trim when the scenario starts from one), with the actuators
+  // settled at the first commands.
+  const ScenarioStart start = make_scenario_start(scenario, model);
+  auto initial_state = [&](const Controls& u0) {
+    StateVector x0 = start.state;
+    model.settle_extra_states(0.0, u0, x0);
+    return x0;
+  };
   if (controls.is_none()) {
     // The scenario's own commands (key `controls`), as `uavdyn sim` flies them.
-    const ControlTimeline timeline(scenario.controls);
-    const StateVector x0 = model.make_state(scenario.initial, timeline.at(0.0));
+    const ControlTimeline timeline(start.controls);
+    const StateVector x0 = start.state;
     py::gil_scoped_release nogil;
     result = simulate(model, x0, scenario.simulation, timeline, sink);
   } else if (py::isinstance<Controls>(controls)) {
     const Controls u = controls.cast<Controls>();
-    const StateVector x0 = model.make_state(scenario.initial, u);
+    const StateVector x0 = initial_state(u);
     py::gil_scoped_release nogil;
     result = simulate(model, x0, scenario.simulation, [u](double) { return u; }, sink);
   } else {
@@ -93,7 +103,7 @@ py::dict simulate_scenario(const Scenario& scenario, const py::object& controls)
       }
       return u.cast<Controls>();
     };
-    const StateVector x0 = model.make_state(scenario.initial, schedule(0.0));
+    const StateVector x0 = initial_state(schedule(0.0));
     result = simulate(model, x0, scenario.simulation, schedule, sink);
   }
   py::dict out;
@@ -113,10 +123,12 @@ class ScenarioStepper {
   /// Starts with the scenario's commands at t = 0 (key `controls`), the actuators settled at them.
   ScenarioStepper(const Scenario& scenario, std::optional<double> step_s)
       : model_(std::make_unique<const Model>(build_model(scenario))),
-        u0_(ControlTimeline(scenario.controls).at(0.0)),
-        x0_(model_->make_state(scenario.initial, u0_)),
+        start_(make_scenario_start(scenario, *model_)),
+        u0_(ControlTimeline(start_.controls).at(0.0)),
+        x0_(start_.state),
         stepper_(*model_, x0_, settings_of(scenario.simulation, step_s)),
-        columns_(log_column_names(*model_)),
+        log_options_{scenario.component_forces},
+        columns_(log_column_names(*model_, log_options_)),
         state_names_(model_->state_names()) {
     stepper_.set_controls(u0_);
     stepper_.reset(x0_);  // the flight condition with those controls
@@ -146,7 +158,7 @@ class ScenarioStepper {
   void record() {
     const std::size_t at = log_.size();
     log_.resize(at + columns_.size());
-    fill_log_row(*model_, stepper_.flight_condition(), stepper_.x(), log_.data() + at);
+    fill_log_row(*model_, stepper_.flight_condition(), stepper_.x(), log_.data() + at, log_options_);
   }
 
   py::tuple log() const {
@@ -191,9 +203,11 @@ class ScenarioStepper {
   }
 
   std::unique_ptr<const Model> model_;
+  ScenarioStart start_;
   Controls u0_;
   StateVector x0_;
   Stepper stepper_;
+  LogOptions log_options_;
   std::vector<std::string> columns_;
   std::vector<std::string> state_names_;
   std::vector<double> log_;
@@ -234,7 +248,9 @@ void bind_sim(py::module_& m) {
         "columns) float64 array owning the log, columns (names of log_columns.hpp), reason, message, "
         "t_end_s, steps, samples. Use uavdyn.simulate, which wraps it in a SimulationResult.");
   m.def(
-      "log_column_names", [](const Scenario& s) { return log_column_names(build_model(s)); }, py::arg("scenario"),
+      "log_column_names",
+      [](const Scenario& s) { return log_column_names(build_model(s), LogOptions{s.component_forces}); },
+      py::arg("scenario"),
       "Names of the log columns of a scenario's model (the CSV header of `uavdyn sim`).");
   m.def(
       "state_names", [](const Scenario& s) { return build_model(s).state_names(); }, py::arg("scenario"),

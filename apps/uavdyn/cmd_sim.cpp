@@ -11,6 +11,7 @@
 #include "uavdyn/io/csv_log.hpp"
 #include "uavdyn/math/euler.hpp"
 #include "uavdyn/io/scenario.hpp"
+#include "uavdyn/io/scenario_start.hpp"
 #include "uavdyn/sim/control_timeline.hpp"
 #include "uavdyn/sim/log_columns.hpp"
 #include "uavdyn/sim/simulator.hpp"
@@ -24,6 +25,7 @@ struct SimOptions {
   std::string output;
   bool no_output = false;
   bool quiet = false;
+  bool component_forces = false;  ///< --component-forces (or output.component_forces)
 };
 
 /// Ranges of a few flight variables over the logged samples, for the closing summary.
@@ -66,7 +68,9 @@ int run_sim(const SimOptions& opt) {
                  opt.scenario.c_str());
     return 2;
   }
-  const std::vector<std::string> columns = log_column_names(model);
+  LogOptions log_options;
+  log_options.component_forces = opt.component_forces || scenario.component_forces;
+  const std::vector<std::string> columns = log_column_names(model, log_options);
   std::unique_ptr<CsvLogWriter> writer;
   if (!opt.no_output) {
     writer = std::make_unique<CsvLogWriter>(out_path, columns);
@@ -76,7 +80,7 @@ int run_sim(const SimOptions& opt) {
   const SampleSink sink = [&](const FlightCondition& fc, const StateVector& x) {
     summary.add(fc);
     if (writer) {
-      fill_log_row(model, fc, x, row.data());
+      fill_log_row(model, fc, x, row.data(), log_options);
       writer->write_row(row.data());
     }
   };
@@ -89,9 +93,12 @@ int run_sim(const SimOptions& opt) {
     }
   };
   const auto wall0 = std::chrono::steady_clock::now();
-  const ControlTimeline controls(scenario.controls);
-  const SimResult result = simulate(model, model.make_state(scenario.initial, controls.at(0.0)), scenario.simulation,
-                                    controls, sink, progress);
+  const ScenarioStart start = make_scenario_start(scenario, model);
+  if (start.trim && !opt.quiet) {
+    std::fprintf(stderr, "started from the trim: %s\n", start.trim->message.c_str());
+  }
+  const ControlTimeline controls(start.controls);
+  const SimResult result = simulate(model, start.state, scenario.simulation, controls, sink, progress);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (progress_shown && !opt.quiet) {
     std::fputs("\n", stderr);
@@ -127,6 +134,9 @@ void register_sim_command(CLI::App& app) {
   sub->add_option("-o,--output", opt->output, "CSV log to write (default: output.file of the scenario)");
   sub->add_flag("--no-output", opt->no_output, "fly without writing a log (for timing)");
   sub->add_flag("-q,--quiet", opt->quiet, "print nothing but errors");
+  sub->add_flag("--component-forces", opt->component_forces,
+                "also log the force and moment of each component in body axes (Fx_aero_N ... Mz_<prop>_Nm, "
+                "Fx_gravity_N ...), as output.component_forces: true does");
   set_action(sub, [opt] { return run_sim(*opt); });
 }
 

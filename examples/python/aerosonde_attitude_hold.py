@@ -37,7 +37,6 @@ SCENARIO = ROOT / "examples" / "aerosonde" / "doublet_in_turbulence.yaml"
 KP_ROLL, KD_ROLL = 0.5, 0.05      # rad/rad, rad/(rad/s)
 KP_PITCH, KD_PITCH = 1.0, 0.1     # rad/rad, rad/(rad/s)
 KP_V, KI_V = 0.05, 0.01           # 1/(m/s), 1/m
-PITCH_TRIM_RAD = 0.050011         # the trim of the scenario file (theta = alpha, level)
 AIRSPEED_CMD_MPS = 25.0
 DURATION_S = 60.0
 
@@ -48,6 +47,7 @@ def fly(scenario: uavdyn.Scenario, autopilot: bool) -> tuple[uavdyn.Stepper, dic
     u = uavdyn.Controls(elevator_rad=trim.elevator_rad, aileron_rad=trim.aileron_rad,
                         rudder_rad=trim.rudder_rad, throttle=trim.throttle)
     h0 = sim.flight_condition.h_m
+    pitch_trim_rad = sim.flight_condition.calc_euler().pitch_rad  # the scenario starts from its trim
     airspeed_error_integral = 0.0
     worst = {"bank_deg": 0.0, "height_change_m": 0.0, "airspeed_error_mps": 0.0}
     sim.record()
@@ -63,7 +63,7 @@ def fly(scenario: uavdyn.Scenario, autopilot: bool) -> tuple[uavdyn.Stepper, dic
         if autopilot:
             airspeed_error_integral += airspeed_error * sim.step_s
             u.aileron_rad = trim.aileron_rad + KP_ROLL * (0.0 - e.roll_rad) - KD_ROLL * w[0]
-            u.elevator_rad = trim.elevator_rad - KP_PITCH * (PITCH_TRIM_RAD - e.pitch_rad) + KD_PITCH * w[1]
+            u.elevator_rad = trim.elevator_rad - KP_PITCH * (pitch_trim_rad - e.pitch_rad) + KD_PITCH * w[1]
             u.throttle = min(1.0, max(0.0, trim.throttle + KP_V * airspeed_error + KI_V * airspeed_error_integral))
             sim.set_controls(u)
         if sim.steps % 5 == 0:

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <limits>
 
 #include "uavdyn/core/error.hpp"
 
@@ -45,6 +46,12 @@ void ControlSystemParams::validate(const std::string& prefix) const {
 ControlSystem::ControlSystem(const ControlSystemParams& params) : params_(params) {
   params_.validate();
   n_ = static_cast<int>(params_.actuators.size());
+  min_.fill(-std::numeric_limits<double>::infinity());  // surfaces past n_ stay 0
+  max_.fill(std::numeric_limits<double>::infinity());
+  for (int i = 0; i < n_; ++i) {
+    min_[static_cast<size_t>(i)] = params_.actuators[static_cast<size_t>(i)].min;
+    max_[static_cast<size_t>(i)] = params_.actuators[static_cast<size_t>(i)].max;
+  }
   for (int i = 0; i < n_; ++i) {
     state_index_[static_cast<size_t>(i)] = params_.actuators[static_cast<size_t>(i)].time_constant > 0.0 ? state_count_++ : -1;
   }
@@ -75,9 +82,8 @@ std::array<double, ControlSystem::kMaxSurfaces> ControlSystem::mix(const Control
       c = {u.elevator + u.rudder, u.elevator - u.rudder, u.aileron, u.flaps, u.throttle};
       break;
   }
-  for (int i = 0; i < n_; ++i) {
-    const ActuatorParams& a = params_.actuators[static_cast<size_t>(i)];
-    c[static_cast<size_t>(i)] = std::clamp(c[static_cast<size_t>(i)], a.min, a.max);
+  for (size_t i = 0; i < kMaxSurfaces; ++i) {  // a fixed count the compiler unrolls
+    c[i] = std::clamp(c[i], min_[i], max_[i]);
   }
   return c;
 }

@@ -22,6 +22,10 @@ Model::Model(const RigidBody& body, const Environment& env, std::vector<std::uni
     turbulence_offset_ = state_count_;
     state_count_ += env_.turbulence->state_count();
   }
+  if (!env_.gusts.empty()) {
+    gust_offset_ = state_count_;  // one penetration state per gust (DiscreteGustModel::state_count)
+    state_count_ += static_cast<int>(env_.gusts.size());
+  }
   for (auto& c : components_) {
     c->set_state_offset(state_count_);
     state_count_ += c->state_count();
@@ -29,6 +33,10 @@ Model::Model(const RigidBody& body, const Environment& env, std::vector<std::uni
   const Geodetic& o = env_.earth.origin;
   north_per_lat_ = calc_meridian_radius(o.lat, env_.earth.ellipsoid) + o.h;
   east_per_lon_ = (calc_prime_vertical_radius(o.lat, env_.earth.ellipsoid) + o.h) * std::cos(o.lat);
+  // Only the components, the turbulence and the gusts read the air and the deflections (a reader
+  // added to calc_derivative must be counted here too).
+  const bool reads_air = !components_.empty() || env_.turbulence.has_value() || !env_.gusts.empty();
+  derivative_detail_ = reads_air ? FlightConditionDetail::dynamics : FlightConditionDetail::rigid_body;
 }
 
 std::vector<std::string> Model::state_names() const {
@@ -40,6 +48,9 @@ std::vector<std::string> Model::state_names() const {
     for (auto& n : env_.turbulence->state_names()) {
       names.push_back(std::move(n));
     }
+  }
+  for (std::size_t i = 0; i < env_.gusts.size(); ++i) {
+    names.push_back("gust" + std::to_string(i) + "_x_m");  // DiscreteGustModel's gust_x_m, numbered
   }
   for (const auto& c : components_) {
     for (auto& n : c->state_names()) {
@@ -53,7 +64,10 @@ FlightCondition Model::calc_flight_condition(double t, const StateVector& x, con
                                              FlightConditionDetail detail) const {
   FlightCondition fc;
   fc.t = t;
-  fc.deflections = controls_.calc_deflections(x, u);
+  const bool rigid_body_only = detail == FlightConditionDetail::rigid_body;
+  if (!rigid_body_only) {
+    fc.deflections = controls_.calc_deflections(x, u);
+  }
   const Vec3 p = x.segment<3>(StateIndex::kPosition);
   fc.v_B = x.segment<3>(StateIndex::kVelocity);
   fc.w_IB_B = x.segment<3>(StateIndex::kRates);
@@ -71,19 +85,27 @@ FlightCondition Model::calc_flight_condition(double t, const StateVector& x, con
     fc.R_NB = fc.R_XB;
     fc.w_NB_B = fc.w_IB_B;
     fc.gravity = std::get<FlatGravityModel>(env_.gravity).calc_gravity_N(fc.geo);
-    fc.local_gravity = fc.gravity.norm();
+    if (full) {
+      fc.local_gravity = fc.gravity.norm();
+    }
   } else {
+    fc.gravity = std::get<GravitationModel>(env_.gravity).calc_gravitation_E(p);
+    if (rigid_body_only) {
+      return fc;  // the equations need neither the geodetic position nor R_NB
+    }
     fc.geo = calc_geodetic(p, env_.earth.ellipsoid);
     const Mat3 R_EN = calc_R_EN(fc.geo.lat, fc.geo.lon);
     fc.R_NB = R_EN.transpose() * fc.R_XB;
     w_EB_B -= fc.R_XB.transpose() * Vec3(0.0, 0.0, omega);
-    fc.gravity = std::get<GravitationModel>(env_.gravity).calc_gravitation_E(p);
     if (full) {
       fc.p_NoBo_N = ned_.calc_p_NoP_N(p);
       const Vec3 v_NB_N = fc.R_NB * fc.v_B;
       fc.w_NB_B = w_EB_B - fc.R_NB.transpose() * calc_transport_rate(fc.geo, v_NB_N, env_.earth.ellipsoid);
       fc.local_gravity = fc.gravity.norm();  // gravitation, as the NESC check-cases report it
     }
+  }
+  if (rigid_body_only) {
+    return fc;
   }
   fc.v_NB_N = fc.R_NB * fc.v_B;
   fc.w_AB_B = w_EB_B;  // the air mass turns with the Earth
@@ -96,6 +118,12 @@ FlightCondition Model::calc_flight_condition(double t, const StateVector& x, con
                                          fc.geo.h - env_.terrain_height);
     fc.v_AB_B -= fc.gust.v_B;
     fc.w_AB_B -= fc.gust.w_B;
+  }
+  // Discrete gusts: functions of their penetration distances, added to the turbulence's gust.
+  for (std::size_t i = 0; i < env_.gusts.size(); ++i) {
+    const Vec3 v_gust_B = env_.gusts[i].calc_gust_B(x[gust_offset_ + static_cast<int>(i)]);
+    fc.gust.v_B += v_gust_B;
+    fc.v_AB_B -= v_gust_B;
   }
   fc.air = calc_air_data(fc.v_AB_B);
   fc.qbar = 0.5 * fc.atmosphere.density * fc.air.airspeed * fc.air.airspeed;
@@ -118,7 +146,7 @@ Wrench Model::calc_total_wrench(const FlightCondition& fc, const Controls& u, co
 
 void Model::calc_derivative(double t, const StateVector& x, const Controls& u, const std::array<double, 6>& noise,
                             StateVector& xdot) const {
-  const FlightCondition fc = calc_flight_condition(t, x, u, FlightConditionDetail::dynamics);
+  const FlightCondition fc = calc_flight_condition(t, x, u, derivative_detail_);
   const Wrench w = calc_total_wrench(fc, u, x);
   RigidBodyInputs in;
   in.F_Bo_B = w.F_B;
@@ -130,6 +158,10 @@ void Model::calc_derivative(double t, const StateVector& x, const Controls& u, c
     // Shaped with the mean airspeed, never with one that already contains the gust.
     env_.turbulence->calc_state_derivative(x.data() + turbulence_offset_, noise, fc.mean_airspeed,
                                            fc.geo.h - env_.terrain_height, xdot.data() + turbulence_offset_);
+  }
+  // Penetration distances: flown through the air mass at the mean airspeed (no gust in it).
+  for (std::size_t i = 0; i < env_.gusts.size(); ++i) {
+    xdot[gust_offset_ + static_cast<int>(i)] = env_.gusts[i].calc_state_derivative(t, fc.mean_airspeed);
   }
   for (const auto& c : components_) {
     c->calc_state_derivative(fc, u, x, xdot);

@@ -12,8 +12,6 @@ RigidBody::RigidBody(const MassProperties& props) {
   I_inv_ = I_.inverse();
 }
 
-Vec3 RigidBody::calc_w_dot(const Vec3& w, const Vec3& M) const { return I_inv_ * (M - w.cross(I_ * w)); }
-
 Vec3 calc_w_dot_symmetric(double Jx, double Jy, double Jz, double Jxz, const Vec3& w, const Vec3& M) {
   const double G = Jx * Jz - Jxz * Jxz;
   const double G1 = Jxz * (Jx - Jy + Jz) / G;

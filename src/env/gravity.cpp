@@ -39,10 +39,18 @@ Vec3 calc_centrifugal_E(const Vec3& p_EoP_E, double omega) {
   return Vec3(w2 * p_EoP_E.x(), w2 * p_EoP_E.y(), 0.0);
 }
 
+namespace {
+
+/// Somigliana's normal gravity on the ellipsoid from s2 = sin^2(lat) (one sine for both callers).
+double calc_somigliana(double s2, const Ellipsoid& ell, const SomiglianaConstants& c) {
+  return c.gamma_e * (1.0 + c.k * s2) / std::sqrt(1.0 - ell.e2() * s2);
+}
+
+}  // namespace
+
 double calc_normal_gravity_ellipsoid(double lat, const Ellipsoid& ell, const SomiglianaConstants& c) {
   const double s = std::sin(lat);
-  const double s2 = s * s;
-  return c.gamma_e * (1.0 + c.k * s2) / std::sqrt(1.0 - ell.e2() * s2);
+  return calc_somigliana(s * s, ell, c);
 }
 
 double calc_normal_gravity(double lat, double h, const Ellipsoid& ell, const SomiglianaConstants& c) {
@@ -50,7 +58,7 @@ double calc_normal_gravity(double lat, double h, const Ellipsoid& ell, const Som
   const double s2 = s * s;
   const double b = ell.b();
   const double m = ell.omega * ell.omega * ell.a * ell.a * b / ell.GM;
-  const double gamma = calc_normal_gravity_ellipsoid(lat, ell, c);
+  const double gamma = calc_somigliana(s2, ell, c);
   const double h_a = h / ell.a;
   return gamma * (1.0 - 2.0 * (1.0 + ell.f + m - 2.0 * ell.f * s2) * h_a + 3.0 * h_a * h_a);
 }

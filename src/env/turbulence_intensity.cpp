@@ -77,12 +77,13 @@ TurbulenceScales calc_low_altitude_scales(double h, double W20) {
   // MIL-F-8785C Figs. 10-11: h and L in ft.
   const double h_ft = std::clamp(h, kTurbulenceMinHeight, kTurbulenceLowAltitudeTop) / kTurbulenceMetresPerFoot;
   const double base = 0.177 + 0.000823 * h_ft;
+  const double base_04 = std::pow(base, 0.4);  // one pow: base^1.2 = (base^0.4)^3
   TurbulenceScales s;
   s.L_w = h_ft * kTurbulenceMetresPerFoot;
-  s.L_u = h_ft / std::pow(base, 1.2) * kTurbulenceMetresPerFoot;
+  s.L_u = h_ft / (base_04 * base_04 * base_04) * kTurbulenceMetresPerFoot;
   s.L_v = s.L_u;
   s.sigma_w = 0.1 * W20;
-  s.sigma_u = s.sigma_w / std::pow(base, 0.4);
+  s.sigma_u = s.sigma_w / base_04;
   s.sigma_v = s.sigma_u;
   return s;
 }

@@ -125,6 +125,11 @@ TurbulenceModel::TurbulenceModel(const TurbulenceParams& params) : params_(param
                         : params_.direct;
   }
   cascades_ = make_cascades(params_.form);
+  for (Cascade& c : cascades_) {
+    for (int i = 0; i < c.order; ++i) {
+      c.inv_tau[static_cast<std::size_t>(i)] = 1.0 / c.tau[static_cast<std::size_t>(i)];
+    }
+  }
   int n = 0;
   for (int a = 0; a < 3; ++a) {
     offset_[static_cast<std::size_t>(a)] = n;
@@ -135,6 +140,8 @@ TurbulenceModel::TurbulenceModel(const TurbulenceParams& params) : params_(param
   }
   state_count_ = n;
   p_gain_ = std::sqrt(kPi * 0.8) * std::pow(kPi / (4.0 * params_.wingspan), 1.0 / 6.0);
+  pi_over_4b_ = kPi / (4.0 * params_.wingspan);
+  pi_over_3b_ = kPi / (3.0 * params_.wingspan);
 }
 
 std::vector<std::string> TurbulenceModel::state_names() const {
@@ -158,34 +165,37 @@ TurbulenceScales TurbulenceModel::calc_scales(double h) const {
 
 void TurbulenceModel::calc_state_derivative(const double* x_turb, const std::array<double, 6>& noise, double V_mean,
                                             double h, double* xdot_turb) const {
+  // Divisions are few here (this runs in every derivative evaluation): 1/V, V/L per axis and
+  // the precomputed 1/tau_i, pi/(4 b), pi/(3 b).
   const double V = std::max(V_mean, kTurbulenceMinAirspeed);
+  const double inv_V = 1.0 / V;
   const TurbulenceScales s = calc_scales(h);
   const std::array<double, 3> L = {s.L_u, s.L_v, s.L_w};
   const std::array<double, 3> sigma = {s.sigma_u, s.sigma_v, s.sigma_w};
   std::array<double, 3> y{};  // u_g, v_g, w_g
   for (std::size_t a = 0; a < 3; ++a) {
     const Cascade& c = cascades_[a];
-    const double T = L[a] / V;
+    const double T = L[a] * inv_V;
+    const double inv_T = V / L[a];
     const double* x = x_turb + offset_[a];
     double* xdot = xdot_turb + offset_[a];
     double in = sigma[a] * std::sqrt(c.k * T) * noise[a];
     for (std::size_t i = 0; i < static_cast<std::size_t>(c.order); ++i) {
-      xdot[i] = (in - x[i]) / (c.tau[i] * T);
+      xdot[i] = (in - x[i]) * (c.inv_tau[i] * inv_T);  // (in - x_i) / (tau_i T)
       in = x[i];
       y[a] += c.c[i] * x[i];
     }
   }
-  const double b = params_.wingspan;
   // p: sqrt(pi) H_p = sqrt(pi) sigma_w sqrt(0.8 / V) (pi / (4 b))^(1/6) / (L_w^(1/3) (1 + tau_p s))
-  const double tau_p = 4.0 * b / (kPi * V);
+  const double rate_p = pi_over_4b_ * V;  // 1 / tau_p, tau_p = 4 b / (pi V)
   const double gain_p = p_gain_ * s.sigma_w / (std::sqrt(V) * std::cbrt(s.L_w));
   const std::size_t ip = static_cast<std::size_t>(offset_[3]);
-  xdot_turb[ip] = (gain_p * noise[3] - x_turb[ip]) / tau_p;
+  xdot_turb[ip] = (gain_p * noise[3] - x_turb[ip]) * rate_p;
   // q, r: first-order lags of w_g and v_g with 4 b / (pi V) and 3 b / (pi V).
   const std::size_t iq = static_cast<std::size_t>(offset_[4]);
   const std::size_t ir = static_cast<std::size_t>(offset_[5]);
-  xdot_turb[iq] = (y[2] - x_turb[iq]) / (4.0 * b / (kPi * V));
-  xdot_turb[ir] = (y[1] - x_turb[ir]) / (3.0 * b / (kPi * V));
+  xdot_turb[iq] = (y[2] - x_turb[iq]) * rate_p;
+  xdot_turb[ir] = (y[1] - x_turb[ir]) * (pi_over_3b_ * V);
 }
 
 Gust TurbulenceModel::calc_gust(const double* x_turb, double /*V_mean*/, double /*h*/) const {
@@ -197,12 +207,11 @@ Gust TurbulenceModel::calc_gust(const double* x_turb, double /*V_mean*/, double 
       y[a] += c.c[i] * x[i];
     }
   }
-  const double b = params_.wingspan;
   Gust g;
   g.v_B = Vec3(y[0], y[1], y[2]);
   // q_g = -(s/V) / (1 + tau_q s) w_g = -(pi / (4 b)) (w_g - lag(w_g)); r_g likewise with +, 3 b.
-  g.w_B = Vec3(x_turb[offset_[3]], -kPi / (4.0 * b) * (y[2] - x_turb[offset_[4]]),
-               kPi / (3.0 * b) * (y[1] - x_turb[offset_[5]]));
+  g.w_B = Vec3(x_turb[offset_[3]], -pi_over_4b_ * (y[2] - x_turb[offset_[4]]),
+               pi_over_3b_ * (y[1] - x_turb[offset_[5]]));
   return g;
 }
 

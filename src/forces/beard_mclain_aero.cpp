@@ -147,7 +147,8 @@ AeroCoefficients BeardMcLainAero::calc_coefficients(const FlightCondition& fc) c
   const double V = std::max(a.airspeed, p_.damping_min_airspeed);
   const double b = geo_.span, c = geo_.chord;
   const Vec3& w = fc.w_AB_B;
-  const double ph = w.x() * b / (2.0 * V), qh = w.y() * c / (2.0 * V), rh = w.z() * b / (2.0 * V);
+  const double half_inv_V = 0.5 / V;  // one division for p b / (2 V), q c / (2 V), r b / (2 V)
+  const double ph = w.x() * b * half_inv_V, qh = w.y() * c * half_inv_V, rh = w.z() * b * half_inv_V;
   const double de = d.elevator, da = d.aileron, dr = d.rudder;
   AeroCoefficients k;
   k.CL = lift_static(a.alpha, a.sin_alpha, a.cos_alpha) + p_.C_L_q * qh + p_.C_L_delta_e * de;

@@ -113,6 +113,15 @@ MotorPropeller::MotorPropeller(const MotorPropellerParams& params) : p_(params) 
   p_.validate();
   K_V_ = 60.0 / (kTwoPi * p_.kv_rpm_per_volt);
   V_max_ = p_.cell_voltage * static_cast<double>(p_.cells);
+  const double D = p_.diameter;
+  const double D2 = D * D, D3 = D2 * D, D4 = D3 * D, D5 = D4 * D;
+  T_WW_ = D4 * p_.C_T0 / kFourPiSquared;
+  T_VW_ = D3 * p_.C_T1 / kTwoPi;
+  T_VV_ = D2 * p_.C_T2;
+  Q_WW_ = D5 * p_.C_Q0 / kFourPiSquared;
+  Q_VW_ = D4 * p_.C_Q1 / kTwoPi;
+  Q_VV_ = D3 * p_.C_Q2;
+  K_V_over_R_ = K_V_ / p_.resistance;
 }
 
 std::vector<std::string> MotorPropeller::state_names() const {
@@ -126,14 +135,13 @@ double MotorPropeller::calc_rotor_speed_quasi_static(const FlightCondition& fc) 
   const double rho = fc.atmosphere.density;
   const double Va = fc.air.airspeed;
   const double V_in = V_max_ * fc.deflections.throttle;
-  const double D = p_.diameter;
-  const double D3 = D * D * D, D4 = D3 * D, D5 = D4 * D;
   const double K_Q = K_V_;
-  const double R = p_.resistance;
-  // Q(Omega) - Q_motor(Omega) = a Omega^2 + b Omega + c (mavsim's coefficients).
-  const double a = rho * D5 * p_.C_Q0 / kFourPiSquared;
-  const double b = rho * D4 * p_.C_Q1 * Va / kTwoPi + K_Q * K_V_ / R;
-  const double c = rho * D3 * p_.C_Q2 * Va * Va - K_Q * V_in / R + K_Q * p_.no_load_current;
+  // Q(Omega) - Q_motor(Omega) = a Omega^2 + b Omega + c (mavsim's coefficients):
+  // a = rho D^5 C_Q0 / (4 pi^2), b = rho D^4 C_Q1 Va / (2 pi) + K_Q K_V / R,
+  // c = rho D^3 C_Q2 Va^2 - K_Q V_in / R + K_Q i0.
+  const double a = rho * Q_WW_;
+  const double b = rho * Q_VW_ * Va + K_Q * K_V_over_R_;
+  const double c = rho * Q_VV_ * Va * Va - K_V_over_R_ * V_in + K_Q * p_.no_load_current;
   const double disc = b * b - 4.0 * a * c;
   if (!(disc >= 0.0)) {
     return 0.0;  // no balance at any speed: the rotor stops (also catches NaN)
@@ -148,15 +156,12 @@ PropulsionOperatingPoint MotorPropeller::calc_operating_point_at(const FlightCon
   const double rho = fc.atmosphere.density;
   const double Va = fc.air.airspeed;
   const double V_in = V_max_ * fc.deflections.throttle;
-  const double D = p_.diameter;
-  const double D2 = D * D, D3 = D * D * D, D4 = D3 * D, D5 = D4 * D;
   const double W = rotor_speed;
   PropulsionOperatingPoint op;
   op.rotor_speed = W;
-  op.thrust =
-      rho * D4 * p_.C_T0 * W * W / kFourPiSquared + rho * D3 * p_.C_T1 * Va * W / kTwoPi + rho * D2 * p_.C_T2 * Va * Va;
-  op.torque =
-      rho * D5 * p_.C_Q0 * W * W / kFourPiSquared + rho * D4 * p_.C_Q1 * Va * W / kTwoPi + rho * D3 * p_.C_Q2 * Va * Va;
+  // T = rho D^4 C_T0 W^2 / (4 pi^2) + rho D^3 C_T1 Va W / (2 pi) + rho D^2 C_T2 Va^2; Q alike
+  op.thrust = rho * (T_WW_ * W * W + T_VW_ * Va * W + T_VV_ * Va * Va);
+  op.torque = rho * (Q_WW_ * W * W + Q_VW_ * Va * W + Q_VV_ * Va * Va);
   op.current = (V_in - K_V_ * W) / p_.resistance;
   op.motor_torque = K_V_ * (op.current - p_.no_load_current);  // K_Q = K_V
   return op;

@@ -63,6 +63,10 @@ Model make_model(const Scenario& s) {
     env.turbulence = TurbulenceModel(*s.turbulence);
     env.terrain_height = s.terrain_height;
   }
+  for (std::size_t i = 0; i < s.gusts.size(); ++i) {
+    s.gusts[i].validate("gust[" + std::to_string(i) + "]");
+    env.gusts.emplace_back(s.gusts[i]);
+  }
   std::vector<std::unique_ptr<ForceComponent>> components;
   components.push_back(make_aero(s.vehicle.aero, s.vehicle.reference));
   for (std::size_t i = 0; i < s.vehicle.propulsion.size(); ++i) {

@@ -2,6 +2,7 @@
 // and body rates. The position and the velocity mappings each take exactly one form.
 
 #include <array>
+#include <limits>
 #include <string_view>
 #include <vector>
 
@@ -107,11 +108,46 @@ void read_rates(const Value& value, InitialCondition& ic) {
   }
 }
 
+/// `initial.trim`: Beard & McLain's steady flight above the origin (TrimSpec::steady).
+TrimSpec read_trim(const Value& value) {
+  const MapReader r(value, {"airspeed_mps", "gamma_deg", "radius_m", "h_m", "heading_deg", "hold"});
+  const Value airspeed = r.require("airspeed_mps");
+  if (!(airspeed.number() > 0.0)) {
+    airspeed.fail("must be > 0");
+  }
+  double radius = std::numeric_limits<double>::infinity();
+  if (const auto radius_value = r.find("radius_m")) {
+    radius = radius_value->number();
+    if (radius == 0.0) {
+      radius_value->fail("must be nonzero (leave it out for straight flight)");
+    }
+  }
+  TrimHold hold = TrimHold::automatic;
+  if (const auto hold_value = r.find("hold")) {
+    hold = hold_value->choice<TrimHold>(
+        {{"auto", TrimHold::automatic}, {"roll", TrimHold::roll}, {"sideslip", TrimHold::sideslip}});
+  }
+  const double gamma = r.find("gamma_deg") ? r.require("gamma_deg").number_in(-90.0, 90.0) * kRadPerDeg : 0.0;
+  TrimSpec spec = TrimSpec::steady(airspeed.number(), gamma, radius, hold);
+  spec.altitude = r.number("h_m");
+  spec.heading = r.number_or("heading_deg", 0.0) * kRadPerDeg;
+  return spec;
+}
+
 }  // namespace
 
-InitialCondition read_initial(const Value& initial) {
-  const MapReader r(initial, {"position", "velocity", "euler_deg", "body_rates_dps"});
+InitialCondition read_initial(const Value& initial, std::optional<TrimSpec>& trim) {
+  const MapReader r(initial, {"position", "velocity", "euler_deg", "body_rates_dps", "trim"});
   InitialCondition ic;
+  if (const auto trim_value = r.find("trim")) {
+    for (std::string_view other : {"position", "velocity", "euler_deg", "body_rates_dps"}) {
+      if (r.has(other)) {
+        r.require(other).fail("not allowed with initial.trim (the trim sets the whole initial state)");
+      }
+    }
+    trim = read_trim(*trim_value);
+    return ic;
+  }
   read_position(r.require("position"), ic);
   read_velocity(r.require("velocity"), ic);
   if (const auto euler = r.find("euler_deg")) {

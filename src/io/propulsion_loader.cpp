@@ -105,6 +105,9 @@ std::vector<PropulsionParams> read_propulsion(const Value& list) {
                              "rotor_dynamics", "rotor_inertia_kg_m2"});
     const Value name = r.require("name");
     const std::string n = name.string();
+    if (n == "aero" || n == "gravity") {
+      name.fail("is reserved: the logs name the aerodynamics 'aero' and the weight 'gravity' (Fx_aero_N, Fx_gravity_N)");
+    }
     for (std::size_t i = 0; i < names.size(); ++i) {
       if (names[i].text() == n) {
         name.fail(

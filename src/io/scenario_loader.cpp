@@ -9,8 +9,8 @@ namespace uavdyn {
 namespace io_detail {
 
 Scenario read_scenario(const Value& root, const std::string& name) {
-  const MapReader r(root, {"vehicle", "earth", "gravity", "atmosphere", "wind", "turbulence", "initial", "controls",
-                           "simulation", "output"});
+  const MapReader r(root, {"vehicle", "earth", "gravity", "atmosphere", "wind", "turbulence", "gust", "initial",
+                           "controls", "simulation", "output"});
   Scenario s;
   s.file = name;
   s.vehicle = read_scenario_vehicle(r.require("vehicle"), name);
@@ -25,7 +25,10 @@ Scenario read_scenario(const Value& root, const std::string& name) {
     s.turbulence = t.params;
     s.terrain_height = t.terrain_height;
   }
-  s.initial = read_initial(r.require("initial"));
+  if (const auto gust = r.find("gust")) {
+    s.gusts = read_gusts(*gust);
+  }
+  s.initial = read_initial(r.require("initial"), s.initial_trim);
   if (const auto controls = r.find("controls")) {
     s.controls = read_controls(*controls, name);  // table files: relative to the scenario's folder
   }
@@ -34,9 +37,10 @@ Scenario read_scenario(const Value& root, const std::string& name) {
     earth.earth.origin = s.initial.geodetic;
   }
   s.earth = earth.earth;
-  const auto output = r.find("output");
-  s.simulation = read_simulation(r.require("simulation"), output);
-  s.output_file = read_output_file(output);
+  const OutputSection output = read_output(r.find("output"));
+  s.simulation = read_simulation(r.require("simulation"), output.rate_hz);
+  s.output_file = output.file;
+  s.component_forces = output.component_forces;
   return s;
 }
 

@@ -1,4 +1,4 @@
-// The `simulation` and `output` sections: duration, integrator, stop rule, output rate and file.
+// The `simulation` section and output.rate_hz: duration, integrator, stop rule, output rate.
 
 #include <cmath>
 
@@ -10,7 +10,7 @@ namespace {
 constexpr const char* kDp45Only = "applies only to integrator dp45 (rk4 has a fixed step and no tolerances)";
 }  // namespace
 
-SimSettings read_simulation(const Value& simulation, const std::optional<Value>& output) {
+SimSettings read_simulation(const Value& simulation, const std::optional<Value>& rate_hz) {
   const MapReader r(simulation, {"duration_s", "integrator", "step_s", "rtol", "atol", "stop", "seed"});
   SimSettings s;
   s.duration = r.number("duration_s");
@@ -41,27 +41,15 @@ SimSettings read_simulation(const Value& simulation, const std::optional<Value>&
       stop.forbid("min_h_m", "applies only when stop.at_ground is true");
     }
   }
-  if (output) {
-    const MapReader out(*output, {"file", "rate_hz"});
-    if (const auto rate = out.find("rate_hz")) {
-      const double hz = rate->positive();
-      s.output_interval = 1.0 / hz;
-      if (!(std::isfinite(s.output_interval) && s.output_interval > 0.0)) {
-        rate->fail("its interval 1/rate_hz must be a finite number of seconds");
-      }
+  if (rate_hz) {
+    const double hz = rate_hz->positive();
+    s.output_interval = 1.0 / hz;
+    if (!(std::isfinite(s.output_interval) && s.output_interval > 0.0)) {
+      rate_hz->fail("its interval 1/rate_hz must be a finite number of seconds");
     }
   }
   r.validated([&](const std::string& prefix) { s.validate(prefix); });
   return s;
-}
-
-std::string read_output_file(const std::optional<Value>& output) {
-  if (!output) {
-    return {};
-  }
-  const MapReader out(*output, {"file", "rate_hz"});
-  const auto file = out.find("file");
-  return file ? file->string() : std::string();
 }
 
 }  // namespace uavdyn::io_detail

@@ -9,16 +9,6 @@ namespace uavdyn {
 
 Mat3 calc_R_NB_dot(const Mat3& R_NB, const Vec3& w_NB_B) { return R_NB * calc_skew(w_NB_B); }
 
-Vec4 calc_q_dot(const Vec4& q, const Vec3& w, double k_norm) {
-  const double qw = q[0], qx = q[1], qy = q[2], qz = q[3];
-  const double p = w.x(), r_q = w.y(), r = w.z();
-  const Vec4 rate(-qx * p - qy * r_q - qz * r,    //
-                  qw * p + qy * r - qz * r_q,     //
-                  qw * r_q + qz * p - qx * r,     //
-                  qw * r + qx * r_q - qy * p);
-  return 0.5 * rate + k_norm * (1.0 - q.squaredNorm()) * q;
-}
-
 EulerRates calc_euler_rates(const EulerAngles& e, const Vec3& w) {
   const double cp = std::cos(e.pitch);
   EulerRates out;

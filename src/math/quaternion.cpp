@@ -16,16 +16,6 @@ Quat with_positive_scalar(Quat q) {
 }
 }  // namespace
 
-Mat3 calc_R_from_q(const Quat& q_NB) {
-  const Quat q = q_NB.normalized();
-  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
-  Mat3 R;
-  R << 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),  //
-      2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),   //
-      2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y);
-  return R;
-}
-
 Quat calc_q_from_R(const Mat3& R) {
   const double trace = R.trace();
   const std::array<double, 4> pivots{trace, R(0, 0), R(1, 1), R(2, 2)};

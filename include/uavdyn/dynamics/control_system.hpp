@@ -80,6 +80,8 @@ class ControlSystem {
   ControlSystemParams params_;
   int n_ = 0;                                   // surfaces including the throttle
   std::array<int, kMaxSurfaces> state_index_{};  // -1 for an actuator without lag
+  std::array<double, kMaxSurfaces> min_{};       // actuator limits, -inf / +inf past n_
+  std::array<double, kMaxSurfaces> max_{};
   int state_count_ = 0;
   int offset_ = -1;
 };

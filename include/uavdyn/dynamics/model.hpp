@@ -22,6 +22,11 @@ namespace uavdyn {
 
 /// Which parts of the FlightCondition to compute: the derivative needs fewer than the logs.
 enum class FlightConditionDetail {
+  /// only what the rigid-body equations need: t, v_B, w_IB_B, R_XB, the gravity, and on the flat
+  /// Earth geo, p_NoBo_N, R_NB, w_NB_B; the rest (the ellipsoidal Earth's geo and R_NB, the
+  /// deflections, the air and everything after it) stays at its default. calc_derivative uses it
+  /// for a model with no force component, turbulence or gust, which reads nothing else.
+  rigid_body,
   dynamics,  ///< what the force models and the equations need
   full,      ///< also p_NoBo_N, w_NB_B and local_gravity for the logs
 };
@@ -74,6 +79,9 @@ class Model {
   bool has_turbulence() const { return env_.turbulence.has_value(); }
   /// Index of the first turbulence filter state (valid when has_turbulence()).
   int turbulence_offset() const { return turbulence_offset_; }
+  /// Index of the first discrete-gust penetration state (gust i at gust_offset() + i; valid when
+  /// environment().gusts is not empty).
+  int gust_offset() const { return gust_offset_; }
 
   /// State vector from an initial condition; the actuators start settled at the commands u, the
   /// components' extra states at their steady values (settle_extra_states), the turbulence
@@ -91,9 +99,12 @@ class Model {
   LocalNed ned_;
   int state_count_ = StateIndex::kRigidBodyCount;
   int turbulence_offset_ = -1;
+  int gust_offset_ = -1;
   // Flat-Earth mapping of north/east to latitude/longitude at No (docs/models.md).
   double north_per_lat_ = 1.0;
   double east_per_lon_ = 1.0;
+  // What calc_derivative asks of calc_flight_condition: rigid_body when nothing reads the air.
+  FlightConditionDetail derivative_detail_ = FlightConditionDetail::dynamics;
 };
 
 }  // namespace uavdyn

@@ -24,7 +24,9 @@ class RigidBody {
   /// Euler's equation: dw_IB_B/dt = I^-1 (M_Bo_B - w_IB_B x I w_IB_B) (rad/s^2).
   /// @param w_IB_B inertial body rates (rad/s, in B)
   /// @param M_Bo_B total moment about Bo (N m, in B)
-  Vec3 calc_w_dot(const Vec3& w_IB_B, const Vec3& M_Bo_B) const;
+  Vec3 calc_w_dot(const Vec3& w_IB_B, const Vec3& M_Bo_B) const {
+    return I_inv_ * (M_Bo_B - w_IB_B.cross(I_ * w_IB_B));
+  }
 
  private:
   double mass_;

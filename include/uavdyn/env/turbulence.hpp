@@ -324,6 +324,7 @@ class TurbulenceModel {
     std::array<double, 3> tau{};
     std::array<double, 3> c{};
     double k = 0.0;
+    std::array<double, 3> inv_tau{};  // 1 / tau_i, set by the constructor (last: make_cascades' initializers)
   };
   static std::array<Cascade, 3> make_cascades(TurbulenceForm form);
 
@@ -333,6 +334,8 @@ class TurbulenceModel {
   std::array<int, 6> offset_{};        // first state of u, v, w, p, q, r
   int state_count_ = 0;
   double p_gain_ = 0.0;  // sqrt(pi) sqrt(0.8) (pi / (4 b))^(1/6): H_p gain without sigma_w, V, L_w
+  double pi_over_4b_ = 0.0;  // pi / (4 b) (1/m): 1 / tau_p = 1 / tau_q = pi V / (4 b)
+  double pi_over_3b_ = 0.0;  // pi / (3 b) (1/m): 1 / tau_r = pi V / (3 b)
 };
 
 // ---- noise (turbulence_noise.cpp) --------------------------------------------------------------

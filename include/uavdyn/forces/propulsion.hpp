@@ -205,6 +205,11 @@ class MotorPropeller final : public ForceComponent {
   MotorPropellerParams p_;
   double K_V_ = 0.0;    // V s/rad (= K_Q, N m/A)
   double V_max_ = 0.0;  // V
+  // Constant factors of the polynomials, computed once (the step then divides twice, not a dozen
+  // times): T / rho = T_WW W^2 + T_VW Va W + T_VV Va^2, Q / rho alike.
+  double T_WW_ = 0.0, T_VW_ = 0.0, T_VV_ = 0.0;  // D^4 C_T0 / (4 pi^2), D^3 C_T1 / (2 pi), D^2 C_T2
+  double Q_WW_ = 0.0, Q_VW_ = 0.0, Q_VV_ = 0.0;  // D^5 C_Q0 / (4 pi^2), D^4 C_Q1 / (2 pi), D^3 C_Q2
+  double K_V_over_R_ = 0.0;  // K_V / R (A s/rad = A/V): K_Q V_in / R = K_V_over_R V_in, K_Q K_V / R
 };
 
 }  // namespace uavdyn

@@ -20,12 +20,14 @@
 #include <variant>
 #include <vector>
 
+#include "uavdyn/analysis/trim.hpp"
 #include "uavdyn/dynamics/control_system.hpp"
 #include "uavdyn/dynamics/earth_model.hpp"
 #include "uavdyn/dynamics/initial_condition.hpp"
 #include "uavdyn/dynamics/mass_properties.hpp"
 #include "uavdyn/dynamics/model.hpp"
 #include "uavdyn/env/atmosphere.hpp"
+#include "uavdyn/env/discrete_gust.hpp"
 #include "uavdyn/env/gravity.hpp"
 #include "uavdyn/env/turbulence.hpp"
 #include "uavdyn/env/wind.hpp"
@@ -78,12 +80,20 @@ struct Scenario {
   WindParams wind;              ///< key `wind` (optional: calm)
   std::optional<TurbulenceParams> turbulence;  ///< key `turbulence` (optional: none)
   double terrain_height = 0.0;  ///< key `turbulence.terrain_h_m`: ground for the turbulence's height (m)
-  InitialCondition initial;     ///< key `initial` (SI, rad)
+  /// Key `gust` (optional: none): discrete 1-cosine gusts in body axes, in file order.
+  std::vector<DiscreteGustParams> gusts;
+  InitialCondition initial;     ///< key `initial` (SI, rad); unused with initial_trim
+  /// Key `initial.trim`: start from this trim instead (see make_scenario_start,
+  /// uavdyn/io/scenario_start.hpp).
+  std::optional<TrimSpec> initial_trim;
   SimSettings simulation;       ///< keys `simulation` and `output.rate_hz`
   ControlTimelineParams controls;  ///< key `controls` (optional: all commands 0)
   /// Key `output.file`, exactly as written in the file (not resolved against any folder); empty
   /// when not given.
   std::string output_file;
+  /// Key `output.component_forces` (default false): log the force and moment of each component
+  /// (LogOptions::component_forces).
+  bool component_forces = false;
 };
 
 /// Reads and validates a vehicle file (docs/scenario_format.md, "Vehicle file"). `path` may also
@@ -97,7 +107,7 @@ VehicleConfig load_vehicle(const std::string& path);
 Scenario load_scenario(const std::string& path);
 
 /// The Model of a scenario: a RigidBody from the mass properties; an Environment from the Earth,
-/// gravity, atmosphere and wind; the components, first the aerodynamics (ConstantAero,
+/// gravity, atmosphere, wind, turbulence and gusts; the components, first the aerodynamics (ConstantAero,
 /// BeardMcLainAero or TableAero) and then each propulsion unit (SimplePropeller or
 /// MotorPropeller) in file order; and the ControlSystem of `vehicle.controls`. Throws ConfigError
 /// (prefixed with the scenario's file when it has one) when a hand-made Scenario does not validate.

@@ -20,7 +20,16 @@ Mat3 calc_R_NB_dot(const Mat3& R_NB, const Vec3& w_NB_B);
 /// @param q_NB attitude quaternion, scalar first (qw, qx, qy, qz)
 /// @param w_NB_B angular velocity of B relative to N (rad/s, expressed in B)
 /// @param k_norm gain of the norm correction (1/s); 0 turns it off
-Vec4 calc_q_dot(const Vec4& q_NB, const Vec3& w_NB_B, double k_norm = 0.0);
+/// Inline: it runs in every derivative evaluation.
+inline Vec4 calc_q_dot(const Vec4& q_NB, const Vec3& w_NB_B, double k_norm = 0.0) {
+  const double qw = q_NB[0], qx = q_NB[1], qy = q_NB[2], qz = q_NB[3];
+  const double p = w_NB_B.x(), r_q = w_NB_B.y(), r = w_NB_B.z();
+  const Vec4 rate(-qx * p - qy * r_q - qz * r,    //
+                  qw * p + qy * r - qz * r_q,     //
+                  qw * r_q + qz * p - qx * r,     //
+                  qw * r + qx * r_q - qy * p);
+  return 0.5 * rate + k_norm * (1.0 - q_NB.squaredNorm()) * q_NB;
+}
 
 /// Rates of the 3-2-1 Euler angles, and whether they are defined.
 struct EulerRates {

@@ -15,7 +15,16 @@ struct AxisAngle {
 };
 
 /// R_NB = I + 2 qw S(qv) + 2 S(qv)^2 from a unit quaternion q_NB (normalized first).
-Mat3 calc_R_from_q(const Quat& q_NB);
+/// Inline: it runs in every derivative evaluation.
+inline Mat3 calc_R_from_q(const Quat& q_NB) {
+  const Quat q = q_NB.normalized();
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  Mat3 R;
+  R << 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),  //
+      2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),   //
+      2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y);
+  return R;
+}
 
 /// Unit quaternion from a rotation matrix by Shepperd's method: picks the largest of
 /// (trace, R11, R22, R33) as the pivot, so that no branch divides by a small number.

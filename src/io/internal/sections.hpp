@@ -65,14 +65,26 @@ AtmosphereParams read_atmosphere(const Value& atmosphere);
 /// The `wind` section.
 WindParams read_wind(const Value& wind);
 
-/// The `initial` section.
-InitialCondition read_initial(const Value& initial);
+/// The `gust` section: one mapping {start_time_s, length_m, amplitude_mps, shape} or a list of
+/// them (src/io/gust_loader.cpp).
+std::vector<DiscreteGustParams> read_gusts(const Value& gust);
 
-/// The `simulation` section and `output.rate_hz`.
-SimSettings read_simulation(const Value& simulation, const std::optional<Value>& output);
+/// The `output` section, its keys checked; rate_hz is read with the simulation settings.
+struct OutputSection {
+  std::string file;                ///< output.file, "" when absent
+  bool component_forces = false;   ///< output.component_forces
+  std::optional<Value> rate_hz;    ///< output.rate_hz, for read_simulation
+};
 
-/// `output.file`, or "" when there is no output section or no file key.
-std::string read_output_file(const std::optional<Value>& output);
+/// The `output` section (src/io/output_loader.cpp); all keys are optional.
+OutputSection read_output(const std::optional<Value>& output);
+
+/// The `initial` section: an initial condition, or (key `trim`) the spec of a trim to start from.
+InitialCondition read_initial(const Value& initial, std::optional<TrimSpec>& trim);
+
+/// The `simulation` section and `output.rate_hz` (OutputSection::rate_hz).
+SimSettings read_simulation(const Value& simulation, const std::optional<Value>& rate_hz);
+
 
 /// `controls:` base commands and events; table files are relative to the scenario's folder.
 ControlTimelineParams read_controls(const Value& controls, const std::string& scenario_path);

@@ -22,6 +22,7 @@
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/io/airframe_path.hpp"
 #include "uavdyn/io/scenario.hpp"
+#include "uavdyn/io/scenario_start.hpp"
 #include "allocation_counter.hpp"
 #include "temp_files.hpp"
 
@@ -991,8 +992,9 @@ TEST(AirframeModel, AerosondeInTurbulenceDerivativeDoesNotAllocate) {
   const Scenario sc = load_scenario(std::string(UAVDYN_SOURCE_DIR) + "/examples/aerosonde/doublet_in_turbulence.yaml");
   const Model model = build_model(sc);
   ASSERT_TRUE(model.has_turbulence());
-  const Controls u = ControlTimeline(sc.controls).at(0.0);
-  const StateVector x = model.make_state(sc.initial, u);
+  const ScenarioStart start = make_scenario_start(sc, model);  // from its trim
+  const Controls u = ControlTimeline(start.controls).at(0.0);
+  const StateVector x = start.state;
   StateVector xdot(model.state_count());
   const std::array<double, 6> noise{0.3, -0.2, 0.1, 0.5, 0.0, 0.0};
   test::start_counting_allocations();

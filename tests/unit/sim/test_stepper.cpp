@@ -18,6 +18,7 @@
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/dynamics/model.hpp"
 #include "uavdyn/io/scenario.hpp"
+#include "uavdyn/io/scenario_start.hpp"
 #include "uavdyn/sim/control_timeline.hpp"
 #include "uavdyn/sim/simulator.hpp"
 #include "uavdyn/sim/stepper.hpp"
@@ -162,8 +163,9 @@ TEST(Stepper, TheAerosondeInTurbulenceWithADoubletMatchesSimulateBitForBit) {
   sc.controls.events[0].start = 1.0;
   const Model model = build_model(sc);
   ASSERT_TRUE(model.has_turbulence());
-  const ControlTimeline timeline(sc.controls);
-  const StateVector x0 = model.make_state(sc.initial, timeline.at(0.0));
+  const ScenarioStart start = make_scenario_start(sc, model);  // the scenario starts from a trim
+  const ControlTimeline timeline(start.controls);
+  const StateVector x0 = start.state;
   SimResult r;
   const std::vector<Sample> ref = record(model, x0, sc.simulation, timeline, r);
   ASSERT_EQ(r.reason, StopReason::completed) << r.message;
