@@ -25,5 +25,7 @@ void register_frames_demo_command(CLI::App& app);
 void register_sim_command(CLI::App& app);
 /// trim: the steady flight of an airframe (cmd_trim.cpp).
 void register_trim_command(CLI::App& app);
+/// linearize: the linear models and modes at a trim (cmd_linearize.cpp).
+void register_linearize_command(CLI::App& app);
 
 }  // namespace uavdyn::cli

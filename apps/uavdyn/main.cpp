@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   uavdyn::cli::register_frames_demo_command(app);
   uavdyn::cli::register_sim_command(app);
   uavdyn::cli::register_trim_command(app);
+  uavdyn::cli::register_linearize_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
