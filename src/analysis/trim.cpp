@@ -30,16 +30,6 @@ constexpr double kLimitWeight = 10.0;
 constexpr TrimVariable kControlVariables[] = {TrimVariable::elevator, TrimVariable::aileron, TrimVariable::rudder,
                                               TrimVariable::throttle, TrimVariable::flaps};
 
-double effective(const Deflections& d, TrimVariable v) {
-  switch (v) {
-    case TrimVariable::elevator: return d.elevator;
-    case TrimVariable::aileron: return d.aileron;
-    case TrimVariable::rudder: return d.rudder;
-    case TrimVariable::throttle: return d.throttle;
-    default: return d.flaps;
-  }
-}
-
 std::string free_names(const TrimSpec& spec) {
   std::string out;
   for (int i = 0; i < kTrimVariableCount; ++i) {
@@ -130,7 +120,7 @@ class TrimProblem {
     for (std::size_t k = 0; k < free_controls_.size(); ++k) {
       const TrimVariable c = free_controls_[k];
       r[kAccelerationCount + static_cast<Eigen::Index>(k)] =
-          kLimitWeight * (v[static_cast<std::size_t>(c)] - effective(d, c));
+          kLimitWeight * (v[static_cast<std::size_t>(c)] - internal::deflection_of(d, c));
     }
   }
 

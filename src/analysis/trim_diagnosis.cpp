@@ -36,30 +36,20 @@ std::string_view control_name(TrimVariable v) {
   }
 }
 
-double effective(const Model& model, const TrimPoint& p, TrimVariable v, double command) {
-  Controls u = p.controls;
+/// The deflection that the control system makes of `command` on control v, the others as at p.
+double effective(const Model& model, const TrimPoint& p, const TrimValues& values, TrimVariable v, double command) {
+  TrimValues changed = values;
+  changed[static_cast<int>(v)] = command;
+  const Controls u = trim_controls(changed);
   StateVector x = p.state;
-  switch (v) {
-    case TrimVariable::elevator: u.elevator = command; break;
-    case TrimVariable::aileron: u.aileron = command; break;
-    case TrimVariable::rudder: u.rudder = command; break;
-    case TrimVariable::throttle: u.throttle = command; break;
-    default: u.flaps = command; break;
-  }
   model.control_system().init_states(u, x);  // lagged actuators settle at the limited command
-  const Deflections d = model.control_system().calc_deflections(x, u);
-  switch (v) {
-    case TrimVariable::elevator: return d.elevator;
-    case TrimVariable::aileron: return d.aileron;
-    case TrimVariable::rudder: return d.rudder;
-    case TrimVariable::throttle: return d.throttle;
-    default: return d.flaps;
-  }
+  return deflection_of(model.control_system().calc_deflections(x, u), v);
 }
 
 /// The first free control at or beyond one of its limits: a small move of the command outwards
 /// does not move the deflection.
-std::optional<ControlCheck> find_saturated(const Model& model, const TrimSpec& spec, const TrimPoint& p) {
+std::optional<ControlCheck> find_saturated(const Model& model, const TrimSpec& spec, const TrimPoint& p,
+                                           const TrimValues& values) {
   const ControlCheck checks[] = {
       {TrimVariable::throttle, p.controls.throttle, 0.0}, {TrimVariable::elevator, p.controls.elevator, 0.0},
       {TrimVariable::aileron, p.controls.aileron, 0.0},   {TrimVariable::rudder, p.controls.rudder, 0.0},
@@ -70,9 +60,9 @@ std::optional<ControlCheck> find_saturated(const Model& model, const TrimSpec& s
     if (!spec.is_free(c.variable)) {
       continue;
     }
-    c.effective = effective(model, p, c.variable, c.command);
-    const bool at_upper = effective(model, p, c.variable, c.command + h) - c.effective < 0.5 * h;
-    const bool at_lower = c.effective - effective(model, p, c.variable, c.command - h) < 0.5 * h;
+    c.effective = effective(model, p, values, c.variable, c.command);
+    const bool at_upper = effective(model, p, values, c.variable, c.command + h) - c.effective < 0.5 * h;
+    const bool at_lower = c.effective - effective(model, p, values, c.variable, c.command - h) < 0.5 * h;
     if (at_upper || at_lower) {
       // Report the side the solver pushed against.
       c.command = at_upper && (!at_lower || c.command >= c.effective) ? std::max(c.command, c.effective + h)
@@ -200,7 +190,7 @@ TrimVerdict diagnose_trim(const Model& model, const TrimSpec& spec, const TrimRe
                                  needed)};
     }
   }
-  if (const auto sat = find_saturated(model, spec, point); sat && !small) {
+  if (const auto sat = find_saturated(model, spec, point, v); sat && !small) {
     return {false, saturation_message(*sat)};
   }
   if (!small && spec.is_free(TrimVariable::throttle) && result.residual[0] > 0.0 &&

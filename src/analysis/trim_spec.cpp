@@ -78,6 +78,16 @@ Controls trim_controls(const TrimValues& v) {
   return u;
 }
 
+double deflection_of(const Deflections& d, TrimVariable control) {
+  switch (control) {
+    case TrimVariable::elevator: return d.elevator;
+    case TrimVariable::aileron: return d.aileron;
+    case TrimVariable::rudder: return d.rudder;
+    case TrimVariable::throttle: return d.throttle;
+    default: return d.flaps;
+  }
+}
+
 TrimPoint make_trim_point(const Model& model, const TrimSpec& spec, const TrimValues& v) {
   const double Va = v[static_cast<int>(TrimVariable::airspeed)];
   const double gamma = v[static_cast<int>(TrimVariable::gamma)];

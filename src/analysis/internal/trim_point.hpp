@@ -23,5 +23,7 @@ struct TrimPoint {
 
 TrimPoint make_trim_point(const Model& model, const TrimSpec& spec, const TrimValues& v);
 Controls trim_controls(const TrimValues& v);
+/// The deflection of a control variable (elevator, aileron, rudder, throttle or flaps).
+double deflection_of(const Deflections& d, TrimVariable control);
 
 }  // namespace uavdyn::internal
