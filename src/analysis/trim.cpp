@@ -10,6 +10,7 @@
 #include <unsupported/Eigen/NonLinearOptimization>
 #include <vector>
 
+#include "analysis/internal/finite_difference.hpp"
 #include "analysis/internal/trim_diagnosis.hpp"
 #include "analysis/internal/trim_point.hpp"
 #include "uavdyn/core/error.hpp"
@@ -97,6 +98,17 @@ class TrimProblem {
     }
     return v;
   }
+  /// The analysis step rule of each free variable (analysis/internal/finite_difference.hpp).
+  std::vector<internal::StepRule> step_rules() const {
+    std::vector<internal::StepRule> rules;
+    for (int i : free_) {
+      const auto v = static_cast<TrimVariable>(i);
+      rules.push_back(v == TrimVariable::airspeed ? internal::kVelocityStep
+                      : v >= TrimVariable::elevator ? internal::kInputStep
+                                                    : internal::kAngleStep);
+    }
+    return rules;
+  }
   Eigen::VectorXd start() const {
     Eigen::VectorXd z(inputs());
     for (std::size_t k = 0; k < free_.size(); ++k) {
@@ -150,17 +162,12 @@ struct LmFunctor {
     return 0;
   }
   int df(const Eigen::VectorXd& z, Eigen::MatrixXd& J) {
-    J.resize(values(), inputs());
-    Eigen::VectorXd zp = z, rp, rm;
-    for (Eigen::Index j = 0; j < z.size(); ++j) {
-      const double h = 1e-6 * std::max(1.0, std::abs(z[j]));
-      zp[j] = z[j] + h;
-      problem.residual(zp, rp);
-      zp[j] = z[j] - h;
-      problem.residual(zp, rm);
-      zp[j] = z[j];
-      J.col(j) = (rp - rm) / (2.0 * h);
-    }
+    const auto f = [this](const Eigen::VectorXd& zz) {
+      Eigen::VectorXd r;
+      problem.residual(zz, r);
+      return r;
+    };
+    J = internal::calc_central_jacobian(f, z, problem.step_rules(), std::vector<bool>(static_cast<std::size_t>(values()), false));
     evaluations += 2 * static_cast<int>(z.size());
     return 0;
   }
