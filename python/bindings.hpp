@@ -42,5 +42,6 @@ void bind_dynamics(py::module_& m);  // Controls, EulerAngles, AirData, FlightCo
 void bind_sim_settings(py::module_& m);  // SimSettings (before Scenario, which holds one)
 void bind_io(py::module_& m);        // Scenario, load_scenario, load_scenario_from_string
 void bind_sim(py::module_& m);       // simulate, Stepper
+void bind_analysis(py::module_& m);  // Model, trim, linearize, modes, transfer functions
 
 }  // namespace uavdyn::python

@@ -4,8 +4,9 @@
 
 PYBIND11_MODULE(_uavdyn, m) {
   m.doc() =
-      "uavdyn's C++ core: frames and rotations over NumPy arrays, scenarios, simulation and a step "
-      "API. Use it through the uavdyn package, which adds broadcasting, result objects and plots.";
+      "uavdyn's C++ core: frames and rotations over NumPy arrays, scenarios, simulation, a step "
+      "API, trim, linearization and modes. Use it through the uavdyn package, which adds "
+      "broadcasting, result objects and plots.";
   namespace up = uavdyn::python;
   up::bind_core(m);
   up::bind_math(m);
@@ -14,4 +15,5 @@ PYBIND11_MODULE(_uavdyn, m) {
   up::bind_sim_settings(m);
   up::bind_io(m);
   up::bind_sim(m);
+  up::bind_analysis(m);
 }

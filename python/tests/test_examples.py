@@ -11,7 +11,8 @@ EXAMPLES = sorted((ROOT / "examples" / "python").glob("*.py"))
 
 
 def test_there_are_examples():
-    assert {p.name for p in EXAMPLES} >= {"wind_triangle_demo.py", "closed_loop_drop.py", "aerosonde_attitude_hold.py"}
+    assert {p.name for p in EXAMPLES} >= {"wind_triangle_demo.py", "closed_loop_drop.py", "aerosonde_attitude_hold.py",
+                                          "trim_and_modes.py", "doublet_response.py"}
 
 
 @pytest.mark.parametrize("example", EXAMPLES, ids=lambda p: p.name)

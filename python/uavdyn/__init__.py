@@ -13,7 +13,13 @@ quaternions are scalar first (qw, qx, qy, qz).
 - Simulation: :func:`simulate` (a whole run, as arrays named like the CSV columns of
   ``uavdyn sim``), :class:`Stepper` (one RK4 step at a time, for loops closed in Python),
   :class:`Controls`, :func:`read_csv_log`.
-- Plots: :mod:`uavdyn.plot` (matplotlib, Agg), also ``python3 -m uavdyn plot out.csv -o out.png``.
+- Trim, linearization and modes: :class:`Model` (``Model.from_airframe("aerosonde",
+  density_kgpm3=1.2682)``), :func:`trim` (a :class:`TrimResult`), :func:`linearize` (a
+  :class:`LinearModel`), :func:`longitudinal`, :func:`lateral`, :func:`calc_longitudinal_modes`,
+  :func:`calc_lateral_modes` (:class:`Mode`), :func:`calc_transfer_function_coefficients`, and
+  :func:`linear_analysis`, all of ``uavdyn linearize`` at once (a :class:`LinearAnalysis`).
+- Plots: :mod:`uavdyn.plot` (matplotlib, Agg), also ``python3 -m uavdyn plot out.csv -o out.png``
+  and ``python3 -m uavdyn modes aerosonde -o poles.png`` (the pole map of a trim).
 
 Errors: bad configuration or input raises :class:`ConfigError`, a :class:`ValueError`, with the
 C++ message (``file:line: key = value: rule``).
@@ -26,14 +32,26 @@ from ._uavdyn import (
     Deflections,
     EulerAngles,
     FlightCondition,
+    LinearModel,
+    Mode,
+    Model,
     Scenario,
     SimSettings,
+    TransferFunctionCoefficients,
+    TrimResult,
     VehicleConfig,
+    calc_lateral_modes,
+    calc_longitudinal_modes,
+    calc_transfer_function_coefficients,
+    lateral,
+    linear_input_names,
     load_scenario,
     load_scenario_from_string,
     log_column_names,
+    longitudinal,
     state_names,
 )
+from ._analysis import LinearAnalysis, linear_analysis, linearize, trim
 from ._frames import (
     ecef_to_geodetic,
     geodetic_to_ecef,
@@ -61,11 +79,20 @@ __all__ = [
     "Deflections",
     "EulerAngles",
     "FlightCondition",
+    "LinearAnalysis",
+    "LinearModel",
+    "Mode",
+    "Model",
     "Scenario",
     "SimSettings",
     "SimulationResult",
     "Stepper",
+    "TransferFunctionCoefficients",
+    "TrimResult",
     "VehicleConfig",
+    "calc_lateral_modes",
+    "calc_longitudinal_modes",
+    "calc_transfer_function_coefficients",
     "dcm_to_euler",
     "dcm_to_quaternion",
     "ecef_to_geodetic",
@@ -73,9 +100,14 @@ __all__ = [
     "euler_to_quaternion",
     "geodetic_to_ecef",
     "geodetic_to_ned",
+    "lateral",
+    "linear_analysis",
+    "linear_input_names",
+    "linearize",
     "load_scenario",
     "load_scenario_from_string",
     "log_column_names",
+    "longitudinal",
     "ned_to_geodetic",
     "quaternion_to_dcm",
     "quaternion_to_euler",
@@ -84,5 +116,6 @@ __all__ = [
     "scenario_to_yaml",
     "simulate",
     "state_names",
+    "trim",
     "wind_triangle",
 ]

@@ -3,13 +3,20 @@
     python3 -m uavdyn plot out.csv -o out.png [--title TEXT] [--dpi N]
 
 plots a CSV log written by ``uavdyn sim`` (time histories and the 3-D trajectory, one PNG).
-Exit status: 0 on success, 1 when the file cannot be read or plotted (message on stderr starting
-with ``error:``), 2 on a usage error.
+
+    python3 -m uavdyn modes AIRFRAME [--airspeed-mps 25 ...] -o poles.png
+
+trims an airframe with the options of ``uavdyn trim`` (the flight condition, the environment,
+``--fix``/``--free``), prints its modes and writes the trim and modes summary (the pole map).
+
+Exit status: 0 on success, 1 when the file cannot be read or plotted, the configuration is bad or
+the trim does not converge (message on stderr starting with ``error:``), 2 on a usage error.
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from pathlib import Path
 from typing import Optional, Sequence
@@ -24,7 +31,80 @@ def _parser() -> argparse.ArgumentParser:
                       help="image to write, format from the suffix (default: the CSV's name with .png)")
     plot.add_argument("--title", default=None, help="figure title (default: the run's status line)")
     plot.add_argument("--dpi", type=int, default=100, help="resolution of a raster image (default 100)")
+
+    modes = sub.add_parser("modes", help="trim an airframe, print its modes and plot the pole map",
+                           description="The options of `uavdyn trim`: the same trim, then the modes of "
+                                       "`uavdyn linearize`.")
+    modes.add_argument("airframe", help="a bundled airframe's name (aerosonde, aerosonde-2012, zagi) or a file")
+    modes.add_argument("--airspeed-mps", type=float, default=25.0, help="airspeed relative to the air mass (m/s)")
+    modes.add_argument("--gamma-deg", type=float, default=0.0, help="flight-path angle, climbing > 0 (deg)")
+    modes.add_argument("--radius-m", type=float, default=float("inf"),
+                       help="turn radius (m): > 0 right, < 0 left, inf straight")
+    modes.add_argument("--altitude-m", type=float, default=100.0, help="height above the ellipsoid (m)")
+    modes.add_argument("--heading-deg", type=float, default=0.0, help="yaw relative to north (deg)")
+    modes.add_argument("--wind-ned-mps", type=float, nargs=3, default=None, metavar=("N", "E", "D"),
+                       help="steady wind (m/s, NED)")
+    modes.add_argument("--density-kgpm3", type=float, default=None, help="constant air density (kg/m^3)")
+    modes.add_argument("--gravity-mps2", type=float, default=None, help="constant gravity (m/s^2)")
+    modes.add_argument("--earth", choices=("flat", "wgs84"), default="flat", help="flat or wgs84")
+    modes.add_argument("--lat-deg", type=float, default=0.0, help="latitude of the origin (deg)")
+    modes.add_argument("--lon-deg", type=float, default=0.0, help="longitude of the origin (deg)")
+    modes.add_argument("--hold", choices=("auto", "roll", "sideslip"), default="auto",
+                       help="which of roll and sideslip is held (as `uavdyn trim --hold`)")
+    modes.add_argument("--fix", action="append", default=[], metavar="NAME=VALUE",
+                       help="custom trim: hold a variable (e.g. throttle=0.6, elevator_deg=-5)")
+    modes.add_argument("--free", action="append", default=[], metavar="NAME[=GUESS]",
+                       help="custom trim: free a variable (e.g. gamma_deg)")
+    modes.add_argument("-o", "--output", type=Path, default=None,
+                       help="image to write, format from the suffix (default: <airframe>_modes.png)")
+    modes.add_argument("--title", default=None, help="figure title (default: the flight condition)")
+    modes.add_argument("--dpi", type=int, default=100, help="resolution of a raster image (default 100)")
     return p
+
+
+def _assignments(texts: Sequence[str], option: str, need_value: bool) -> dict[str, Optional[float]]:
+    out: dict[str, Optional[float]] = {}
+    for text in texts:
+        name, eq, value = text.partition("=")
+        if not eq:
+            if need_value:
+                raise ValueError(f"{option} {text}: expected NAME=VALUE")
+            out[name] = None
+            continue
+        try:
+            out[name] = float(value)
+        except ValueError:
+            raise ValueError(f"{option} {text}: '{value}' is not a number") from None
+    return out
+
+
+def _modes(args: argparse.Namespace) -> int:
+    import uavdyn
+    from .plot import save_modes_plot
+
+    out = args.output or Path(f"{Path(args.airframe).stem}_modes.png")
+    try:
+        model = uavdyn.Model.from_airframe(args.airframe, density_kgpm3=args.density_kgpm3,
+                                           gravity_mps2=args.gravity_mps2, wind_ned_mps=args.wind_ned_mps,
+                                           earth=args.earth, lat_deg=args.lat_deg, lon_deg=args.lon_deg)
+        trim = uavdyn.trim(model, airspeed_mps=args.airspeed_mps, gamma_deg=args.gamma_deg, radius_m=args.radius_m,
+                           altitude_m=args.altitude_m, heading_deg=args.heading_deg, hold=args.hold,
+                           fix=_assignments(args.fix, "--fix", True), free=_assignments(args.free, "--free", False))
+        if not trim.converged:
+            print(f"error: the trim did not converge, nothing to linearize about: {trim.message}", file=sys.stderr)
+            return 1
+        analysis = uavdyn.linear_analysis(trim)
+        save_modes_plot(analysis, out, title=args.title, dpi=args.dpi)
+    except (OSError, ValueError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 1
+    print(f"{'mode':<16} {'re (1/s)':>12} {'im (rad/s)':>12} {'wn (rad/s)':>10} {'zeta':>9} {'t_half/dbl (s)':>14}")
+    for m in analysis.modes:
+        print(f"{m.name:<16} {m.eigenvalue.real:12.5g} {m.eigenvalue.imag:12.5g} {m.wn_radps:10.5g} {m.zeta:9.4g} "
+              f"{m.time_to_half_or_double_s:14.5g}{'' if m.stable else '  (unstable: time to double)'}")
+    print(f"wrote {out} (trim: {trim.message}, alpha {math.degrees(trim.alpha_rad):.4g} deg, "
+          f"throttle {trim.throttle:.4g})")
+    return 0
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
@@ -41,6 +121,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
             print(f"error: {e}", file=sys.stderr)
             return 1
         print(f"wrote {out} ({log.samples} samples, {log.reason})")
+    elif args.command == "modes":
+        return _modes(args)
     return 0
 
 

@@ -1,5 +1,6 @@
 """Plots of a run (matplotlib, Agg canvas): time histories of the states, the air data and the
-wind, and the 3-D trajectory. Figures are made with :class:`matplotlib.figure.Figure` on an Agg
+wind, and the 3-D trajectory; and the trim and modes summary of a linear analysis (the pole map,
+each mode named, with the trim). Figures are made with :class:`matplotlib.figure.Figure` on an Agg
 canvas, so nothing here changes pyplot's global backend or needs a display.
 
 Each function takes a :class:`uavdyn.SimulationResult` (from :func:`uavdyn.simulate`,
@@ -7,7 +8,11 @@ Each function takes a :class:`uavdyn.SimulationResult` (from :func:`uavdyn.simul
 1-D arrays (``time_s``, ``h_m``, ``airspeed_mps``, ...; uavdyn/sim/log_columns.hpp). Panels whose
 columns are missing are left out.
 
-From the shell: ``python3 -m uavdyn plot out.csv -o out.png``.
+:func:`plot_modes` takes a :class:`uavdyn.LinearAnalysis` (from :func:`uavdyn.linear_analysis`)
+or a list of :class:`uavdyn.Mode`.
+
+From the shell: ``python3 -m uavdyn plot out.csv -o out.png`` and
+``python3 -m uavdyn modes aerosonde --airspeed-mps 25 -o poles.png``.
 """
 
 from __future__ import annotations
@@ -176,4 +181,164 @@ def save_run_plot(log: Log, path: Union[str, "os.PathLike[str]"], *, title: Opti
     and returns the path."""
     p = Path(path)
     plot_run(log, title=title).savefig(p, dpi=dpi)
+    return p
+
+
+# ---- trim and modes --------------------------------------------------------------------------
+
+#: Colours of the named modes on the pole map (others take the next free colour of tab10).
+MODE_COLORS = {
+    "short_period": "tab:blue", "phugoid": "tab:orange", "altitude": "tab:gray",
+    "roll_subsidence": "tab:green", "dutch_roll": "tab:red", "spiral": "tab:purple",
+    "roll_spiral": "tab:brown", "heading": "tab:olive",
+}
+
+
+def _modes_and_trim(analysis, trim):
+    modes = getattr(analysis, "modes", None)
+    if modes is None:
+        modes = list(analysis)
+    if trim is None:
+        trim = getattr(analysis, "trim", None)
+    return list(modes), trim
+
+
+def _mode_color(name: str, used: dict[str, str]) -> str:
+    if name not in used:
+        free = [c for c in (f"C{i}" for i in range(10)) if c not in used.values()]
+        used[name] = MODE_COLORS.get(name, free[0] if free else "black")
+    return used[name]
+
+
+def _draw_pole_map(ax, modes, colors: dict[str, str], limit: Optional[float] = None,
+                   slow: Optional[float] = None) -> None:
+    """Each eigenvalue (with its conjugate) of ``modes`` within |re|, |im| <= limit (all when
+    None), named (modes at the same point share one label; those within |re|, |im| <= slow
+    share the label "slow modes"); the unstable right half-plane shaded, the imaginary axis
+    drawn."""
+    shown = [m for m in modes if limit is None or (abs(m.eigenvalue.real) <= limit and abs(m.eigenvalue.imag) <= limit)]
+    re = [complex(m.eigenvalue).real for m in shown] + [0.0]
+    im = [abs(complex(m.eigenvalue).imag) for m in shown] + [0.0]
+    span_re = max(max(re) - min(re), 1e-3)
+    half_im = max(max(im), 0.25 * span_re, 1e-3)
+    x0, x1 = min(re) - 0.15 * span_re, max(re) + 0.15 * span_re
+    x1 = max(x1, 0.1 * span_re)  # always some of the unstable half-plane in view
+    near = 0.02 * max(x1 - x0, 2.5 * half_im)  # labels closer than this are merged
+    labels: list[tuple[complex, list[str], str]] = []
+    legend: set[str] = set()
+    for m in shown:
+        lam = complex(m.eigenvalue)
+        color = _mode_color(m.name, colors)
+        points = [lam, lam.conjugate()] if lam.imag != 0.0 else [lam]
+        ax.scatter([p.real for p in points], [p.imag for p in points], marker="x", s=60, linewidths=2,
+                   color=color, label=m.name if m.name not in legend else None, zorder=3)
+        legend.add(m.name)
+        text = m.name.replace("_", " ")
+        if slow is not None and abs(lam.real) <= slow and abs(lam.imag) <= slow:
+            text, lam = "slow modes (zoom)", 0j
+        for at, names, _ in labels:
+            if abs(at - lam) < near:
+                if text not in names:
+                    names.append(text)
+                break
+        else:
+            labels.append((lam, [text], color))
+    for at, names, color in labels:
+        ax.annotate(", ".join(names), (at.real, at.imag), textcoords="offset points", xytext=(6, 6), fontsize=8,
+                    color=color if len(names) == 1 else "black")
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(-1.25 * half_im, 1.25 * half_im)
+    ax.axvspan(0.0, x1, color="tab:red", alpha=0.08, zorder=0, label="unstable (re > 0)")
+    ax.axvline(0.0, color="black", linewidth=0.8)
+    ax.axhline(0.0, color="black", linewidth=0.5, alpha=0.5)
+    ax.set_xlabel("real part (1/s)")
+    ax.set_ylabel("imaginary part (rad/s)")
+    ax.grid(True, alpha=0.3)
+
+
+def _deg(x: float) -> float:
+    return float(np.degrees(x))
+
+
+def _trim_text(trim) -> str:
+    lines = [f"trim: {'converged' if trim.converged else 'NOT CONVERGED'}"]
+    lines += ["  " + line for line in _wrap(trim.message, 46)]
+    lines += [
+        f"  Va        {trim.airspeed_mps:10.4f} m/s",
+        f"  gamma     {_deg(trim.gamma_rad):10.4f} deg",
+        f"  alpha     {_deg(trim.alpha_rad):10.4f} deg",
+        f"  beta      {_deg(trim.beta_rad):10.4f} deg",
+        f"  roll      {_deg(trim.phi_rad):10.4f} deg",
+        f"  pitch     {_deg(trim.theta_rad):10.4f} deg",
+        f"  elevator  {_deg(trim.elevator_rad):10.4f} deg",
+        f"  aileron   {_deg(trim.aileron_rad):10.4f} deg",
+        f"  rudder    {_deg(trim.rudder_rad):10.4f} deg",
+        f"  throttle  {trim.throttle:10.4f}",
+        f"  residual  {trim.residual_norm:10.3g} ({trim.iterations} iterations)",
+    ]
+    return "\n".join(lines)
+
+
+def _modes_text(modes) -> str:
+    lines = [f"{'mode':<16}{'wn (rad/s)':>11}{'zeta':>8}{'t_half/dbl (s)':>15}"]
+    for m in modes:
+        zeta = f"{m.zeta:8.3f}" if np.isfinite(m.zeta) else f"{'-':>8}"
+        t = m.time_to_half_or_double_s
+        t_text = f"{t:14.4g}{' ' if m.stable else '!'}" if np.isfinite(t) else f"{'inf':>14} "
+        lines.append(f"{m.name:<16}{m.wn_radps:11.4g}{zeta}{t_text}")
+    lines.append("(! unstable: time to double)")
+    return "\n".join(lines)
+
+
+def plot_modes(analysis, trim=None, *, title: Optional[str] = None) -> Figure:
+    """The trim and modes summary: the pole map (each eigenvalue and its conjugate in the complex
+    plane, named, the unstable half-plane shaded), a zoom on the slow modes near the origin
+    (phugoid, spiral, the neutral modes) when they are crowded there, and a table of the trim
+    (alpha, attitude, controls, throttle; angles in deg) and of the modes (wn in rad/s, zeta,
+    time to half or double amplitude in s).
+
+    Args:
+        analysis: a :class:`uavdyn.LinearAnalysis` (its modes and trim), or a list of
+            :class:`uavdyn.Mode`.
+        trim: the :class:`uavdyn.TrimResult` for the table (default: the analysis's; none for a
+            bare list of modes).
+        title: the figure's title (default: the trim's airspeed and flight-path angle).
+    """
+    modes, trim = _modes_and_trim(analysis, trim)
+    if not modes:
+        raise ValueError("no modes to plot (calc_*_modes gives none when A is not finite)")
+    mags = np.array([abs(complex(m.eigenvalue)) for m in modes])
+    slow = mags < 0.1 * mags.max()
+    zoom = float(1.5 * mags[slow].max()) if slow.any() and mags[slow].max() > 0 else None
+    fig = Figure(figsize=(15, 5.5) if zoom else (11, 5.5), layout="constrained")
+    FigureCanvasAgg(fig)
+    grid = fig.add_gridspec(1, 3 if zoom else 2, width_ratios=[1.2, 1.0, 0.9] if zoom else [1.2, 0.9])
+    colors: dict[str, str] = {}
+    ax = fig.add_subplot(grid[0, 0])
+    _draw_pole_map(ax, modes, colors, slow=zoom)
+    ax.set_title("Pole map: all modes", fontsize=10)
+    ax.legend(loc="best", fontsize=8)
+    if zoom:
+        axz = fig.add_subplot(grid[0, 1])
+        _draw_pole_map(axz, modes, colors, limit=zoom)
+        axz.set_title(f"Slow modes (|re|, |im| <= {zoom:.3g})", fontsize=10)
+    axt = fig.add_subplot(grid[0, -1])
+    axt.axis("off")
+    text = (_trim_text(trim) + "\n\n" if trim is not None else "") + _modes_text(modes)
+    axt.text(0.0, 1.0, text, va="top", ha="left", family="monospace", fontsize=8.5, transform=axt.transAxes)
+    if title is None:
+        title = "Modes"
+        if trim is not None:
+            title = (f"Trim and modes: Va {trim.airspeed_mps:g} m/s, gamma {_deg(trim.gamma_rad):.3g} deg"
+                     + (f", turn radius {trim.radius_m:g} m" if np.isfinite(trim.radius_m) else ", straight"))
+    fig.suptitle(title, fontsize=12)
+    return fig
+
+
+def save_modes_plot(analysis, path: Union[str, "os.PathLike[str]"], trim=None, *, title: Optional[str] = None,
+                    dpi: int = 100) -> Path:
+    """Writes :func:`plot_modes`'s figure to ``path`` (the format from its suffix: .png, .pdf,
+    .svg) and returns the path."""
+    p = Path(path)
+    plot_modes(analysis, trim, title=title).savefig(p, dpi=dpi)
     return p

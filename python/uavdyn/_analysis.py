@@ -1,0 +1,201 @@
+"""Trim, linearization and modes (uavdyn/analysis/*.hpp) with keyword arguments: the same flight
+condition, trim variables and environment options as ``uavdyn trim`` and ``uavdyn linearize``,
+and results with the same names as their ``--json`` output."""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any, Optional, Union
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from . import _uavdyn
+from ._uavdyn import LinearModel, Mode, Model, TransferFunctionCoefficients, TrimResult
+
+#: What trim() and linearize() accept as the model: a Model, a Scenario (its model), or an
+#: airframe (a bundled airframe's name or a vehicle file, in Model.from_airframe's default
+#: environment).
+ModelLike = Union[Model, _uavdyn.Scenario, str, "os.PathLike[str]"]
+
+
+def as_model(model: ModelLike) -> Model:
+    """``model`` as a :class:`Model`: a Model as it is, a Scenario's model
+    (:meth:`Model.from_scenario`), or an airframe name or file in the default environment of
+    :meth:`Model.from_airframe` (US 1976 atmosphere, WGS-84 normal gravity, flat Earth, calm)."""
+    if isinstance(model, Model):
+        return model
+    if isinstance(model, _uavdyn.Scenario):
+        return Model.from_scenario(model)
+    if isinstance(model, (str, os.PathLike)):
+        return Model.from_airframe(os.fspath(model))
+    raise TypeError(f"model must be a uavdyn.Model, a Scenario or an airframe name or file, got {type(model).__name__}")
+
+
+def _free_list(free: Union[None, str, Iterable[str], Mapping[str, Optional[float]]]) -> list[tuple[str, Optional[float]]]:
+    if free is None:
+        return []
+    if isinstance(free, str):
+        return [(free, None)]
+    if isinstance(free, Mapping):
+        return [(str(k), None if v is None else float(v)) for k, v in free.items()]
+    return [(str(k), None) for k in free]
+
+
+def trim(
+    model: ModelLike,
+    *,
+    airspeed_mps: float = 25.0,
+    gamma_deg: float = 0.0,
+    radius_m: float = math.inf,
+    altitude_m: float = 100.0,
+    heading_deg: float = 0.0,
+    hold: str = "auto",
+    fix: Optional[Mapping[str, float]] = None,
+    free: Union[None, str, Iterable[str], Mapping[str, Optional[float]]] = None,
+    tolerance: float = 1e-9,
+    max_iterations: int = 200,
+) -> TrimResult:
+    """Trims ``model`` in steady flight (Beard & McLain's trim, solved by Levenberg-Marquardt),
+    as ``uavdyn trim`` does with the same options.
+
+    Args:
+        model: a :class:`Model`, a :class:`Scenario`, or an airframe ("aerosonde", "zagi", a
+            vehicle file) in the default environment; use :meth:`Model.from_airframe` for a
+            constant density or gravity, a wind, or the WGS-84 Earth.
+        airspeed_mps: airspeed Va relative to the air mass (m/s).
+        gamma_deg: air-mass-relative flight-path angle, climbing > 0 (deg).
+        radius_m: turn radius (m): > 0 right, < 0 left, ``math.inf`` straight.
+        altitude_m: height above the ellipsoid (m).
+        heading_deg: yaw psi relative to north (deg).
+        hold: "auto" (wings level when straight, coordinated, beta = 0, in a turn), "roll" (bank
+            held, sideslip free) or "sideslip" (sideslip held, bank free).
+        fix: custom trim: variables held at a value, e.g. ``{"throttle": 0.6, "elevator_deg": -5}``.
+            Names: airspeed_mps, gamma_deg, alpha_deg, beta_deg, roll_deg, elevator_deg,
+            aileron_deg, rudder_deg, throttle (0..1), flaps_deg; an angle may also be given in rad
+            (``gamma_rad``).
+        free: custom trim: variables solved for, a name, a list of names or a dict of names to
+            initial guesses (None: the current value), e.g. ``["gamma_deg"]``. Exactly 6
+            variables must end up free (by default alpha, the free one of roll and sideslip,
+            elevator, aileron, rudder and throttle).
+        tolerance: the largest residual must fall below it (m/s^2, rad/s^2).
+        max_iterations: Levenberg-Marquardt iterations at most.
+
+    Returns:
+        a :class:`TrimResult`. A trim that does not work out is not an exception: ``converged``
+        is False and ``message`` says why.
+
+    Raises:
+        ConfigError: a malformed trim: an unknown variable name, not exactly 6 free variables, a
+            non-finite value, airspeed <= 0, radius 0, a bad ``hold``.
+    """
+    fix_list = [(str(k), float(v)) for k, v in (fix or {}).items()]
+    return _uavdyn._trim(as_model(model), airspeed_mps=float(airspeed_mps), gamma_deg=float(gamma_deg),
+                         radius_m=float(radius_m), altitude_m=float(altitude_m), heading_deg=float(heading_deg),
+                         hold=hold, fix=fix_list, free=_free_list(free), tolerance=float(tolerance),
+                         max_iterations=int(max_iterations))
+
+
+def linearize(
+    at: Union[TrimResult, ModelLike],
+    state: Optional[ArrayLike] = None,
+    controls: Optional[_uavdyn.Controls] = None,
+    *,
+    form: str = "quaternion",
+    outputs: Sequence[str] = (),
+) -> LinearModel:
+    """The linear model x_dot = A dx + B du, y = C dx + D du by central differences
+    (uavdyn::linearize), at a trim or at any state.
+
+    Args:
+        at: a :class:`TrimResult` (linearized at its state and controls, with its model), or a
+            model (as for :func:`trim`) with ``state`` and ``controls``.
+        state: the state, (n,) in the layout of ``Model.state_names`` (SI, quaternion scalar
+            first); only with a model.
+        controls: the commands (:class:`Controls`: rad, throttle 0..1); only with a model.
+        form: "quaternion" (the model's own state; A has one extra eigenvalue along q, the norm
+            correction) or "euler" (north_m ... down_m, u_mps ... w_mps, roll_rad, pitch_rad,
+            yaw_rad, p_radps ... r_radps, extra states), which :func:`longitudinal` and
+            :func:`lateral` need.
+        outputs: names for C and D: airspeed_mps, alpha_rad, beta_rad, gamma_rad, course_rad,
+            h_m, roll_rad, pitch_rad, yaw_rad, p_radps, q_radps, r_radps, or a state name.
+
+    Raises:
+        ConfigError: an unknown form or output, a state of the wrong size.
+    """
+    if isinstance(at, TrimResult):
+        if state is not None or controls is not None:
+            raise TypeError("linearize(trim) takes no state or controls: they are the trim's")
+        model, x, u = at.model, at.state, at.controls
+    else:
+        if state is None or controls is None:
+            raise TypeError("linearize(model, state, controls): give the state and the controls (or a TrimResult)")
+        model, x, u = as_model(at), np.asarray(state, dtype=np.float64), controls
+    if isinstance(outputs, str):
+        outputs = [outputs]
+    return _uavdyn._linearize(model, x, u, form=form, outputs=list(outputs))
+
+
+@dataclass(frozen=True)
+class LinearAnalysis:
+    """The linear analysis of a trim, the fields of ``uavdyn linearize --json``: the trim, the
+    full models (quaternion and Euler forms), the decoupled longitudinal and lateral-directional
+    models, their modes (longitudinal first) and the transfer-function coefficients."""
+
+    trim: TrimResult
+    full: LinearModel
+    full_euler: LinearModel
+    longitudinal: LinearModel
+    lateral: LinearModel
+    modes: list[Mode] = field(default_factory=list)
+    transfer_functions: Optional[TransferFunctionCoefficients] = None
+
+    def mode(self, name: str) -> Mode:
+        """The first mode named ``name`` ("short_period", "phugoid", "dutch_roll", ...); KeyError
+        listing the names when there is none."""
+        for m in self.modes:
+            if m.name == name:
+                return m
+        raise KeyError(f"no mode named {name!r} (modes: {', '.join(m.name for m in self.modes)})")
+
+    def to_dict(self) -> dict[str, Any]:
+        """The analysis as ``uavdyn linearize --json`` writes it (matrices as lists of rows)."""
+
+        def lin(m: LinearModel) -> dict[str, Any]:
+            return {"state_names": m.state_names, "input_names": m.input_names, "A": m.A.tolist(), "B": m.B.tolist()}
+
+        return {
+            "trim": self.trim.to_dict(),
+            "full": lin(self.full),
+            "full_euler": lin(self.full_euler),
+            "longitudinal": lin(self.longitudinal),
+            "lateral": lin(self.lateral),
+            "modes": [m.to_dict() for m in self.modes],
+            "transfer_functions": self.transfer_functions.to_dict() if self.transfer_functions else None,
+        }
+
+
+def linear_analysis(trim: TrimResult) -> LinearAnalysis:
+    """What ``uavdyn linearize`` computes at a trim: :func:`linearize` in both forms,
+    :func:`longitudinal` and :func:`lateral` of the Euler form, their modes
+    (:func:`calc_longitudinal_modes` then :func:`calc_lateral_modes`) and
+    :func:`calc_transfer_function_coefficients`.
+
+    Raises:
+        ValueError: the trim did not converge (there is nothing to linearize about), with its
+            message, as ``uavdyn linearize`` fails.
+    """
+    if not isinstance(trim, TrimResult):
+        raise TypeError(f"linear_analysis takes a TrimResult (from uavdyn.trim), got {type(trim).__name__}")
+    if not trim.converged:
+        raise ValueError(f"the trim did not converge, nothing to linearize about: {trim.message}")
+    full = linearize(trim)
+    euler = linearize(trim, form="euler")
+    lon = _uavdyn.longitudinal(euler)
+    lat = _uavdyn.lateral(euler)
+    modes = list(_uavdyn.calc_longitudinal_modes(lon)) + list(_uavdyn.calc_lateral_modes(lat))
+    return LinearAnalysis(trim=trim, full=full, full_euler=euler, longitudinal=lon, lateral=lat, modes=modes,
+                          transfer_functions=_uavdyn.calc_transfer_function_coefficients(trim))
