@@ -278,7 +278,8 @@ TEST(Modes, WrongSizeThrowsAndNonFiniteGivesNoModes) {
 
 TEST(Modes, UndampedPairIsNeutrallyStable) {
   const Eigen::MatrixXd A = with_eigenvalues({pair_of(2.0, 0.0), pair_of(8.0, 0.4)}, {0.0});
-  const Mode& ph = find(calc_longitudinal_modes(with_A(A, kLonNames)), "phugoid");
+  const std::vector<Mode> modes = calc_longitudinal_modes(with_A(A, kLonNames));
+  const Mode& ph = find(modes, "phugoid");
   EXPECT_NEAR(ph.wn, 2.0, kTol);
   EXPECT_NEAR(ph.zeta, 0.0, 1e-12);
 }
