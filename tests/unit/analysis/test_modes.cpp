@@ -8,6 +8,7 @@
 #include <complex>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "published_aerosonde.hpp"
 #include "uavdyn/analysis/modes.hpp"
