@@ -173,11 +173,20 @@ struct LmFunctor {
   }
 };
 
+/// True for the extra states that a steady flight holds: all but the discrete gusts' penetration
+/// distances, which grow like a position.
+bool is_steady_state(const Model& model, std::size_t i) {
+  const auto first_gust = static_cast<std::size_t>(model.gust_offset());
+  return model.gust_offset() < 0 || i < first_gust || i >= first_gust + model.environment().gusts.size();
+}
+
 std::vector<std::string> residual_names(const Model& model) {
   std::vector<std::string> names = {"u_dot_mps2", "v_dot_mps2", "w_dot_mps2", "p_dot_radps2", "q_dot_radps2", "r_dot_radps2"};
   const std::vector<std::string> states = model.state_names();
   for (std::size_t i = StateIndex::kRigidBodyCount; i < states.size(); ++i) {
-    names.push_back(states[i] + "_dot");
+    if (is_steady_state(model, i)) {
+      names.push_back(states[i] + "_dot");
+    }
   }
   return names;
 }
@@ -212,7 +221,9 @@ TrimResult trim(const Model& model, const TrimSpec& requested, const TrimOptions
   model.calc_derivative(0.0, p.state, p.controls, xdot);
   result.residual.assign(r.data(), r.data() + kAccelerationCount);
   for (Eigen::Index i = StateIndex::kRigidBodyCount; i < xdot.size(); ++i) {
-    result.residual.push_back(xdot[i]);
+    if (is_steady_state(model, static_cast<std::size_t>(i))) {
+      result.residual.push_back(xdot[i]);
+    }
   }
   result.residual_names = residual_names(model);
   result.residual_norm = 0.0;

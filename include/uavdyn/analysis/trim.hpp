@@ -44,9 +44,9 @@ enum class TrimHold {
 };
 
 /// What to trim for. steady() gives Beard & McLain's trim; hold() and release() make custom ones.
-/// The residuals are the 6 rigid-body accelerations (u, v, w, p, q, r dots) plus the derivatives
-/// of the components' extra states (rotor speeds, solved as extra unknowns); so exactly 6
-/// variables must be free.
+/// The equations are the 6 rigid-body accelerations (u, v, w, p, q, r dots), so exactly 6
+/// variables must be free; the extra states (actuators, rotor speeds) are settled at their steady
+/// values for each iterate (Model::settle_extra_states) and their derivatives are reported.
 struct TrimSpec {
   /// Held values, or the initial guesses of the free variables (SI, rad).
   std::array<double, kTrimVariableCount> value{};
@@ -90,7 +90,9 @@ struct TrimResult {
   std::array<double, kTrimVariableCount> variables{};  ///< every trim variable at the solution
   double pitch = 0.0;                   ///< theta (rad)
   double yaw = 0.0;                     ///< psi (rad)
-  /// The residuals: the 6 accelerations then the components' state derivatives.
+  /// The residuals: the 6 accelerations, then the derivatives of the extra states (actuators,
+  /// turbulence filters, rotor speeds; not the discrete gusts' distances, which grow like a
+  /// position). The extra states are settled, so theirs are 0 unless a component cannot settle.
   std::vector<double> residual;
   std::vector<std::string> residual_names;  ///< "u_dot_mps2", ..., "r_dot_radps2", "<state>_dot"
   double residual_norm = 0.0;           ///< max |residual|

@@ -47,6 +47,20 @@ TEST(ScenarioStart, FromATrim) {
   ASSERT_EQ(start.controls.events.size(), 1u);
 }
 
+// A discrete gust's penetration distance grows like a position: it is no residual of the trim.
+TEST(ScenarioStart, FromATrimWithAGustFromTheStart) {
+  std::string text = scenario_text("  trim: {airspeed_mps: 25, h_m: 100}\n");
+  text += "gust: {start_time_s: 0, length_m: 50, amplitude_mps: [0, 0, 2]}\n";
+  const Scenario s = load_scenario_from_string(text, "t.yaml");
+  const Model m = build_model(s);
+  const ScenarioStart start = make_scenario_start(s, m);
+  ASSERT_TRUE(start.trim.has_value());
+  EXPECT_TRUE(start.trim->converged) << start.trim->message;
+  for (const std::string& name : start.trim->residual_names) {
+    EXPECT_EQ(name.find("gust"), std::string::npos) << name;
+  }
+}
+
 TEST(ScenarioStart, WithoutATrimUsesTheInitialCondition) {
   const Scenario s = load_scenario_from_string(
       scenario_text("  position: {north_m: 0, east_m: 0, down_m: -100}\n  velocity: {airspeed_mps: 20}\n"), "t.yaml");
