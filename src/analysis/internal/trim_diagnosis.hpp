@@ -13,8 +13,9 @@ struct TrimVerdict {
   std::string message;
 };
 
-/// Checks, in order: the flight-path geometry, the bank, each free control against its limits,
-/// the stall, the residual. `solver_status` is Eigen's LevenbergMarquardtSpace::Status.
+/// Checks, in order (docs/models.md, "Trim"): the flight-path geometry, the bank, the stall, each
+/// free control against its limits, the throttle at its least thrust, the residual.
+/// `solver_status` is Eigen's LevenbergMarquardtSpace::Status.
 TrimVerdict diagnose_trim(const Model& model, const TrimSpec& spec, const TrimResult& result, const TrimPoint& point,
                           double tolerance, int solver_status);
 
