@@ -114,7 +114,7 @@ namespace {
 
 // The Aerosonde of the README's main job (Beard & McLain aerodynamics, motor and propeller,
 // actuator lags from the bundled airframe, Dryden turbulence): one RK4 step at 10 ms, with the
-// turbulence noise held as the simulator holds it.
+// turbulence noise and filter coefficients held over the step as the simulator holds them.
 void BM_AerosondeRk4Step(benchmark::State& state) {
   const uavdyn::Scenario sc =
       uavdyn::load_scenario(std::string(UAVDYN_SOURCE_DIR) + "/examples/aerosonde/doublet_in_turbulence.yaml");
@@ -123,13 +123,17 @@ void BM_AerosondeRk4Step(benchmark::State& state) {
   const Controls u = uavdyn::ControlTimeline(start.controls).at(0.0);
   StateVector x = start.state;
   uavdyn::TurbulenceNoise source(1);
-  std::array<double, 6> noise = source.draw(0.01);
-  const auto f = [&](double tt, const StateVector& xx, StateVector& xd) { model.calc_derivative(tt, xx, u, noise, xd); };
+  const std::array<double, 6> noise = source.draw(0.01);
+  uavdyn::TurbulenceHold turbulence;
+  const auto f = [&](double tt, const StateVector& xx, StateVector& xd) {
+    model.calc_derivative(tt, xx, u, turbulence, xd);
+  };
   Rk4Workspace ws;
   double t = 0.0;
   const StateVector x0 = x;
   long n = 0;
   for (auto _ : state) {
+    turbulence.start_step(noise);  // as the simulator starts each step
     rk4_step(f, t, x, 0.01, ws);
     normalize_attitude(x);
     benchmark::DoNotOptimize(x.data());

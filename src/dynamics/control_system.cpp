@@ -53,7 +53,12 @@ ControlSystem::ControlSystem(const ControlSystemParams& params) : params_(params
     max_[static_cast<size_t>(i)] = params_.actuators[static_cast<size_t>(i)].max;
   }
   for (int i = 0; i < n_; ++i) {
-    state_index_[static_cast<size_t>(i)] = params_.actuators[static_cast<size_t>(i)].time_constant > 0.0 ? state_count_++ : -1;
+    const ActuatorParams& a = params_.actuators[static_cast<size_t>(i)];
+    state_index_[static_cast<size_t>(i)] = a.time_constant > 0.0 ? state_count_++ : -1;
+    if (a.time_constant > 0.0) {
+      inv_tau_[static_cast<size_t>(i)] = 1.0 / a.time_constant;
+      rate_limit_[static_cast<size_t>(i)] = a.rate_limit;
+    }
   }
 }
 
@@ -88,14 +93,7 @@ std::array<double, ControlSystem::kMaxSurfaces> ControlSystem::mix(const Control
   return c;
 }
 
-Deflections ControlSystem::calc_deflections(const StateVector& x, const Controls& u) const {
-  std::array<double, kMaxSurfaces> s = mix(u);
-  for (int i = 0; i < n_; ++i) {
-    const int k = state_index_[static_cast<size_t>(i)];
-    if (k >= 0) {
-      s[static_cast<size_t>(i)] = x[offset_ + k];
-    }
-  }
+Deflections ControlSystem::demix(const std::array<double, kMaxSurfaces>& s) const {
   Deflections d;
   switch (params_.mixer) {
     case MixerKind::conventional:
@@ -117,19 +115,36 @@ Deflections ControlSystem::calc_deflections(const StateVector& x, const Controls
   return d;
 }
 
-void ControlSystem::calc_state_derivative(const StateVector& x, const Controls& u, StateVector& xdot) const {
-  if (state_count_ == 0) {
-    return;
-  }
-  const std::array<double, kMaxSurfaces> cmd = mix(u);
+Deflections ControlSystem::calc_deflections(const StateVector& x, const Controls& u) const {
+  std::array<double, kMaxSurfaces> s = mix(u);
   for (int i = 0; i < n_; ++i) {
     const int k = state_index_[static_cast<size_t>(i)];
     if (k >= 0) {
-      const ActuatorParams& a = params_.actuators[static_cast<size_t>(i)];
-      const double rate = (cmd[static_cast<size_t>(i)] - x[offset_ + k]) / a.time_constant;
-      xdot[offset_ + k] = std::clamp(rate, -a.rate_limit, a.rate_limit);
+      s[static_cast<size_t>(i)] = x[offset_ + k];
     }
   }
+  return demix(s);
+}
+
+void ControlSystem::calc_state_derivative(const StateVector& x, const Controls& u, StateVector& xdot) const {
+  if (state_count_ > 0) {
+    (void)calc_deflections_and_rates(x, u, xdot);
+  }
+}
+
+Deflections ControlSystem::calc_deflections_and_rates(const StateVector& x, const Controls& u,
+                                                      StateVector& xdot) const {
+  std::array<double, kMaxSurfaces> s = mix(u);  // the limited commands, then the deflections
+  for (int i = 0; i < n_; ++i) {
+    const auto si = static_cast<size_t>(i);
+    const int k = state_index_[si];
+    if (k >= 0) {
+      const double delta = x[offset_ + k];
+      xdot[offset_ + k] = actuator_rate(si, s[si], delta);
+      s[si] = delta;
+    }
+  }
+  return demix(s);
 }
 
 void ControlSystem::init_states(const Controls& u, StateVector& x) const {

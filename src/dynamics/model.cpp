@@ -33,6 +33,8 @@ Model::Model(const RigidBody& body, const Environment& env, std::vector<std::uni
   const Geodetic& o = env_.earth.origin;
   north_per_lat_ = calc_meridian_radius(o.lat, env_.earth.ellipsoid) + o.h;
   east_per_lon_ = (calc_prime_vertical_radius(o.lat, env_.earth.ellipsoid) + o.h) * std::cos(o.lat);
+  lat_per_north_ = 1.0 / north_per_lat_;
+  lon_per_east_ = east_per_lon_ > 0.0 ? 1.0 / east_per_lon_ : 0.0;
   // Only the components, the turbulence and the gusts read the air and the deflections (a reader
   // added to calc_derivative must be counted here too).
   const bool reads_air = !components_.empty() || env_.turbulence.has_value() || !env_.gusts.empty();
@@ -63,10 +65,21 @@ std::vector<std::string> Model::state_names() const {
 FlightCondition Model::calc_flight_condition(double t, const StateVector& x, const Controls& u,
                                              FlightConditionDetail detail) const {
   FlightCondition fc;
+  fill_flight_condition(t, x, u, detail, fc, nullptr, nullptr);
+  return fc;
+}
+
+void Model::fill_flight_condition(double t, const StateVector& x, const Controls& u, FlightConditionDetail detail,
+                                  FlightCondition& fc, StateVector* xdot, TurbulenceHold* hold) const {
   fc.t = t;
   const bool rigid_body_only = detail == FlightConditionDetail::rigid_body;
-  if (!rigid_body_only) {
-    fc.deflections = controls_.calc_deflections(x, u);
+  if (rigid_body_only) {
+    if (xdot != nullptr) {
+      controls_.calc_state_derivative(x, u, *xdot);
+    }
+  } else {
+    fc.deflections = xdot != nullptr ? controls_.calc_deflections_and_rates(x, u, *xdot)
+                                     : controls_.calc_deflections(x, u);
   }
   const Vec3 p = x.segment<3>(StateIndex::kPosition);
   fc.v_B = x.segment<3>(StateIndex::kVelocity);
@@ -79,8 +92,8 @@ FlightCondition Model::calc_flight_condition(double t, const StateVector& x, con
   if (env_.earth.kind == EarthKind::flat) {
     const Geodetic& o = env_.earth.origin;
     fc.p_NoBo_N = p;
-    fc.geo.lat = o.lat + p.x() / north_per_lat_;
-    fc.geo.lon = east_per_lon_ > 0.0 ? wrap_pi(o.lon + p.y() / east_per_lon_) : o.lon;
+    fc.geo.lat = o.lat + p.x() * lat_per_north_;
+    fc.geo.lon = east_per_lon_ > 0.0 ? wrap_pi(o.lon + p.y() * lon_per_east_) : o.lon;
     fc.geo.h = o.h - p.z();
     fc.R_NB = fc.R_XB;
     fc.w_NB_B = fc.w_IB_B;
@@ -91,7 +104,7 @@ FlightCondition Model::calc_flight_condition(double t, const StateVector& x, con
   } else {
     fc.gravity = std::get<GravitationModel>(env_.gravity).calc_gravitation_E(p);
     if (rigid_body_only) {
-      return fc;  // the equations need neither the geodetic position nor R_NB
+      return;  // the equations need neither the geodetic position nor R_NB
     }
     fc.geo = calc_geodetic(p, env_.earth.ellipsoid);
     const Mat3 R_EN = calc_R_EN(fc.geo.lat, fc.geo.lon);
@@ -105,7 +118,7 @@ FlightCondition Model::calc_flight_condition(double t, const StateVector& x, con
     }
   }
   if (rigid_body_only) {
-    return fc;
+    return;
   }
   fc.v_NB_N = fc.R_NB * fc.v_B;
   fc.w_AB_B = w_EB_B;  // the air mass turns with the Earth
@@ -114,8 +127,19 @@ FlightCondition Model::calc_flight_condition(double t, const StateVector& x, con
   fc.v_AB_B = fc.v_B - fc.R_NB.transpose() * fc.v_NA_N;
   fc.mean_airspeed = fc.v_AB_B.norm();
   if (env_.turbulence) {
-    fc.gust = env_.turbulence->calc_gust(x.data() + turbulence_offset_, fc.mean_airspeed,
-                                         fc.geo.h - env_.terrain_height);
+    // Shaped with the mean airspeed, never with one that already contains the gust.
+    const double h_agl = fc.geo.h - env_.terrain_height;
+    const double* x_turb = x.data() + turbulence_offset_;
+    if (xdot != nullptr) {
+      if (!hold->set) {
+        hold->coefficients = env_.turbulence->calc_coefficients(fc.mean_airspeed, h_agl);
+        hold->set = true;
+      }
+      fc.gust = env_.turbulence->calc_gust_and_state_derivative(x_turb, hold->noise, hold->coefficients,
+                                                                xdot->data() + turbulence_offset_);
+    } else {
+      fc.gust = env_.turbulence->calc_gust(x_turb, fc.mean_airspeed, h_agl);
+    }
     fc.v_AB_B -= fc.gust.v_B;
     fc.w_AB_B -= fc.gust.w_B;
   }
@@ -128,7 +152,6 @@ FlightCondition Model::calc_flight_condition(double t, const StateVector& x, con
   fc.air = calc_air_data(fc.v_AB_B);
   fc.qbar = 0.5 * fc.atmosphere.density * fc.air.airspeed * fc.air.airspeed;
   fc.mach = fc.air.airspeed / fc.atmosphere.speed_of_sound;
-  return fc;
 }
 
 Wrench Model::calc_total_wrench(const FlightCondition& fc, const Controls& u, const StateVector& x,
@@ -146,19 +169,22 @@ Wrench Model::calc_total_wrench(const FlightCondition& fc, const Controls& u, co
 
 void Model::calc_derivative(double t, const StateVector& x, const Controls& u, const std::array<double, 6>& noise,
                             StateVector& xdot) const {
-  const FlightCondition fc = calc_flight_condition(t, x, u, derivative_detail_);
+  TurbulenceHold hold;  // not set: the coefficients of this evaluation's mean airspeed and height
+  hold.noise = noise;
+  calc_derivative(t, x, u, hold, xdot);
+}
+
+void Model::calc_derivative(double t, const StateVector& x, const Controls& u, TurbulenceHold& hold,
+                            StateVector& xdot) const {
+  // The flight condition, with the actuator and turbulence-filter rates written on the way.
+  FlightCondition fc;
+  fill_flight_condition(t, x, u, derivative_detail_, fc, &xdot, &hold);
   const Wrench w = calc_total_wrench(fc, u, x);
   RigidBodyInputs in;
   in.F_Bo_B = w.F_B;
   in.M_Bo_B = w.M_B;
   in.gravity = fc.gravity;
   calc_rigid_body_derivative(body_, env_.earth, x, fc.R_XB, in, xdot);
-  controls_.calc_state_derivative(x, u, xdot);
-  if (env_.turbulence) {
-    // Shaped with the mean airspeed, never with one that already contains the gust.
-    env_.turbulence->calc_state_derivative(x.data() + turbulence_offset_, noise, fc.mean_airspeed,
-                                           fc.geo.h - env_.terrain_height, xdot.data() + turbulence_offset_);
-  }
   // Penetration distances: flown through the air mass at the mean airspeed (no gust in it).
   for (std::size_t i = 0; i < env_.gusts.size(); ++i) {
     xdot[gust_offset_ + static_cast<int>(i)] = env_.gusts[i].calc_state_derivative(t, fc.mean_airspeed);

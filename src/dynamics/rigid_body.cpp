@@ -8,6 +8,7 @@ namespace uavdyn {
 RigidBody::RigidBody(const MassProperties& props) {
   props.validate();
   mass_ = props.mass;
+  inv_mass_ = 1.0 / props.mass;
   I_ = props.I_Bo_B;
   I_inv_ = I_.inverse();
 }
@@ -52,7 +53,7 @@ void calc_rigid_body_derivative(const RigidBody& body, const EarthModel& earth, 
   }
 
   xdot.segment<3>(StateIndex::kPosition) = v_X;
-  xdot.segment<3>(StateIndex::kVelocity) = in.F_Bo_B / body.mass() + R_BX * accel_X - w_XB_B.cross(v_B);
+  xdot.segment<3>(StateIndex::kVelocity) = in.F_Bo_B * body.inverse_mass() + R_BX * accel_X - w_XB_B.cross(v_B);
   xdot.segment<4>(StateIndex::kQuaternion) = calc_q_dot(q, w_XB_B, kQuaternionNormGain);
   xdot.segment<3>(StateIndex::kRates) = body.calc_w_dot(w_IB_B, in.M_Bo_B);
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 
 #include <fmt/format.h>
@@ -56,6 +57,48 @@ std::array<double, 3> lag_time_constants(int order, double d1, double d2, double
   std::sort(tau.begin(), tau.end());
   return tau;
 }
+
+/// One cascade of N lags from state 0 of x: its output sum c_i x_i.
+template <int N>
+double cascade_output(const double* c, const double* x) {
+  double y = 0.0;
+  for (int i = 0; i < N; ++i) {
+    y += c[i] * x[i];
+  }
+  return y;
+}
+
+/// One cascade of N lags: x_i' = (in - x_i) rate_i, in = the drive for x_0, else x_(i-1).
+template <int N>
+void cascade_rates(const double* rate, double drive, const double* x, double* xdot) {
+  double in = drive;
+  for (int i = 0; i < N; ++i) {
+    xdot[i] = (in - x[i]) * rate[i];
+    in = x[i];
+  }
+}
+
+/// The cascades of a form with orders Nu, Nv, Nw (Dryden 1, 2, 2; von Karman 2, 3, 3), laid out
+/// u, v, w from state 0, with compile-time loops (they run in every derivative evaluation).
+template <int Nu, int Nv, int Nw>
+struct CascadeLayout {
+  static constexpr std::array<int, 3> kOrder = {Nu, Nv, Nw};
+
+  /// u_g, v_g, w_g (c: the output weights, flat in state order).
+  static std::array<double, 3> outputs(const double* c, const double* x) {
+    return {cascade_output<Nu>(c, x), cascade_output<Nv>(c + Nu, x + Nu),
+            cascade_output<Nw>(c + Nu + Nv, x + Nu + Nv)};
+  }
+
+  static void rates(const double* rate, const std::array<double, 3>& drive, const double* x, double* xdot) {
+    cascade_rates<Nu>(rate, drive[0], x, xdot);
+    cascade_rates<Nv>(rate + Nu, drive[1], x + Nu, xdot + Nu);
+    cascade_rates<Nw>(rate + Nu + Nv, drive[2], x + Nu + Nv, xdot + Nu + Nv);
+  }
+};
+
+using DrydenLayout = CascadeLayout<1, 2, 2>;
+using VonKarmanLayout = CascadeLayout<2, 3, 3>;
 
 const char* axis_letter(int a) {
   static constexpr const char* kLetters[6] = {"u", "v", "w", "p", "q", "r"};
@@ -130,10 +173,19 @@ TurbulenceModel::TurbulenceModel(const TurbulenceParams& params) : params_(param
       c.inv_tau[static_cast<std::size_t>(i)] = 1.0 / c.tau[static_cast<std::size_t>(i)];
     }
   }
+  const std::array<int, 3>& layout =
+      params_.form == TurbulenceForm::dryden ? DrydenLayout::kOrder : VonKarmanLayout::kOrder;
   int n = 0;
   for (int a = 0; a < 3; ++a) {
+    const Cascade& c = cascades_[static_cast<std::size_t>(a)];
+    if (c.order != layout[static_cast<std::size_t>(a)]) {
+      throw std::logic_error("TurbulenceModel: the cascade orders differ from the compiled layout");
+    }
     offset_[static_cast<std::size_t>(a)] = n;
-    n += cascades_[static_cast<std::size_t>(a)].order;
+    for (int i = 0; i < c.order; ++i) {
+      output_weight_[static_cast<std::size_t>(n + i)] = c.c[static_cast<std::size_t>(i)];
+    }
+    n += c.order;
   }
   for (int a = 3; a < 6; ++a) {
     offset_[static_cast<std::size_t>(a)] = n++;
@@ -163,50 +215,58 @@ TurbulenceScales TurbulenceModel::calc_scales(double h) const {
   return calc_mil_scales(h, params_.severity, params_.form);
 }
 
-void TurbulenceModel::calc_state_derivative(const double* x_turb, const std::array<double, 6>& noise, double V_mean,
-                                            double h, double* xdot_turb) const {
-  // Divisions are few here (this runs in every derivative evaluation): 1/V, V/L per axis and
-  // the precomputed 1/tau_i, pi/(4 b), pi/(3 b).
+std::array<double, 3> TurbulenceModel::calc_outputs(const double* x_turb) const {
+  return params_.form == TurbulenceForm::dryden ? DrydenLayout::outputs(output_weight_.data(), x_turb)
+                                                : VonKarmanLayout::outputs(output_weight_.data(), x_turb);
+}
+
+TurbulenceModel::Coefficients TurbulenceModel::calc_coefficients(double V_mean, double h) const {
+  // Divisions are few here (this runs once per derivative evaluation or per held step): 1/V, V/L
+  // per axis and the precomputed 1/tau_i, pi/(4 b), pi/(3 b).
   const double V = std::max(V_mean, kTurbulenceMinAirspeed);
   const double inv_V = 1.0 / V;
   const TurbulenceScales s = calc_scales(h);
   const std::array<double, 3> L = {s.L_u, s.L_v, s.L_w};
   const std::array<double, 3> sigma = {s.sigma_u, s.sigma_v, s.sigma_w};
-  std::array<double, 3> y{};  // u_g, v_g, w_g
+  Coefficients k;
   for (std::size_t a = 0; a < 3; ++a) {
     const Cascade& c = cascades_[a];
     const double T = L[a] * inv_V;
     const double inv_T = V / L[a];
-    const double* x = x_turb + offset_[a];
-    double* xdot = xdot_turb + offset_[a];
-    double in = sigma[a] * std::sqrt(c.k * T) * noise[a];
+    k.input_gain[a] = sigma[a] * std::sqrt(c.k * T);
     for (std::size_t i = 0; i < static_cast<std::size_t>(c.order); ++i) {
-      xdot[i] = (in - x[i]) * (c.inv_tau[i] * inv_T);  // (in - x_i) / (tau_i T)
-      in = x[i];
-      y[a] += c.c[i] * x[i];
+      k.rate[static_cast<std::size_t>(offset_[a]) + i] = c.inv_tau[i] * inv_T;  // 1 / (tau_i T)
     }
   }
-  // p: sqrt(pi) H_p = sqrt(pi) sigma_w sqrt(0.8 / V) (pi / (4 b))^(1/6) / (L_w^(1/3) (1 + tau_p s))
-  const double rate_p = pi_over_4b_ * V;  // 1 / tau_p, tau_p = 4 b / (pi V)
-  const double gain_p = p_gain_ * s.sigma_w / (std::sqrt(V) * std::cbrt(s.L_w));
-  const std::size_t ip = static_cast<std::size_t>(offset_[3]);
-  xdot_turb[ip] = (gain_p * noise[3] - x_turb[ip]) * rate_p;
-  // q, r: first-order lags of w_g and v_g with 4 b / (pi V) and 3 b / (pi V).
-  const std::size_t iq = static_cast<std::size_t>(offset_[4]);
-  const std::size_t ir = static_cast<std::size_t>(offset_[5]);
-  xdot_turb[iq] = (y[2] - x_turb[iq]) * rate_p;
-  xdot_turb[ir] = (y[1] - x_turb[ir]) * (pi_over_3b_ * V);
+  // p: sqrt(pi) H_p = sqrt(pi) sigma_w sqrt(0.8 / V) (pi / (4 b))^(1/6) / (L_w^(1/3) (1 + tau_p s));
+  // q, r: first-order lags of w_g and v_g with tau = 4 b / (pi V) and 3 b / (pi V).
+  k.gain_p = p_gain_ * s.sigma_w / (std::sqrt(V) * std::cbrt(s.L_w));
+  k.rate[static_cast<std::size_t>(offset_[3])] = pi_over_4b_ * V;
+  k.rate[static_cast<std::size_t>(offset_[4])] = pi_over_4b_ * V;
+  k.rate[static_cast<std::size_t>(offset_[5])] = pi_over_3b_ * V;
+  return k;
 }
 
-Gust TurbulenceModel::calc_gust(const double* x_turb, double /*V_mean*/, double /*h*/) const {
-  std::array<double, 3> y{};
-  for (std::size_t a = 0; a < 3; ++a) {
-    const Cascade& c = cascades_[a];
-    const double* x = x_turb + offset_[a];
-    for (std::size_t i = 0; i < static_cast<std::size_t>(c.order); ++i) {
-      y[a] += c.c[i] * x[i];
-    }
+void TurbulenceModel::calc_rates(const double* x_turb, const std::array<double, 3>& y,
+                                 const std::array<double, 6>& noise, const Coefficients& k,
+                                 double* xdot_turb) const {
+  // cascades: (in - x_i) / (tau_i T), in = sigma sqrt(k T) n for the first state, else the previous
+  const std::array<double, 3> drive = {k.input_gain[0] * noise[0], k.input_gain[1] * noise[1],
+                                       k.input_gain[2] * noise[2]};
+  if (params_.form == TurbulenceForm::dryden) {
+    DrydenLayout::rates(k.rate.data(), drive, x_turb, xdot_turb);
+  } else {
+    VonKarmanLayout::rates(k.rate.data(), drive, x_turb, xdot_turb);
   }
+  const std::size_t ip = static_cast<std::size_t>(offset_[3]);
+  const std::size_t iq = static_cast<std::size_t>(offset_[4]);
+  const std::size_t ir = static_cast<std::size_t>(offset_[5]);
+  xdot_turb[ip] = (k.gain_p * noise[3] - x_turb[ip]) * k.rate[ip];
+  xdot_turb[iq] = (y[2] - x_turb[iq]) * k.rate[iq];
+  xdot_turb[ir] = (y[1] - x_turb[ir]) * k.rate[ir];
+}
+
+Gust TurbulenceModel::make_gust(const double* x_turb, const std::array<double, 3>& y) const {
   Gust g;
   g.v_B = Vec3(y[0], y[1], y[2]);
   // q_g = -(s/V) / (1 + tau_q s) w_g = -(pi / (4 b)) (w_g - lag(w_g)); r_g likewise with +, 3 b.
@@ -215,47 +275,55 @@ Gust TurbulenceModel::calc_gust(const double* x_turb, double /*V_mean*/, double 
   return g;
 }
 
+void TurbulenceModel::calc_state_derivative(const double* x_turb, const std::array<double, 6>& noise, double V_mean,
+                                            double h, double* xdot_turb) const {
+  calc_rates(x_turb, calc_outputs(x_turb), noise, calc_coefficients(V_mean, h), xdot_turb);
+}
+
+Gust TurbulenceModel::calc_gust(const double* x_turb, double /*V_mean*/, double /*h*/) const {
+  return make_gust(x_turb, calc_outputs(x_turb));
+}
+
+Gust TurbulenceModel::calc_gust_and_state_derivative(const double* x_turb, const std::array<double, 6>& noise,
+                                                     const Coefficients& k, double* xdot_turb) const {
+  const std::array<double, 3> y = calc_outputs(x_turb);
+  calc_rates(x_turb, y, noise, k, xdot_turb);
+  return make_gust(x_turb, y);
+}
+
 TurbulenceStateSpace TurbulenceModel::calc_state_space(double V_mean, double h) const {
+  // The same coefficients as the state derivative (calc_rates), as matrices.
   const int n = state_count_;
   TurbulenceStateSpace ss{Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, 6), Eigen::MatrixXd::Zero(6, n)};
-  const double V = std::max(V_mean, kTurbulenceMinAirspeed);
-  const TurbulenceScales s = calc_scales(h);
-  const std::array<double, 3> L = {s.L_u, s.L_v, s.L_w};
-  const std::array<double, 3> sigma = {s.sigma_u, s.sigma_v, s.sigma_w};
+  const Coefficients k = calc_coefficients(V_mean, h);
+  const auto rate = [&k](int i) { return k.rate[static_cast<std::size_t>(i)]; };
   for (int a = 0; a < 3; ++a) {
     const Cascade& c = cascades_[static_cast<std::size_t>(a)];
-    const double T = L[static_cast<std::size_t>(a)] / V;
     const int o = offset_[static_cast<std::size_t>(a)];
     for (int i = 0; i < c.order; ++i) {
-      const double rate = 1.0 / (c.tau[static_cast<std::size_t>(i)] * T);
-      ss.A(o + i, o + i) = -rate;
+      ss.A(o + i, o + i) = -rate(o + i);
       if (i > 0) {
-        ss.A(o + i, o + i - 1) = rate;
+        ss.A(o + i, o + i - 1) = rate(o + i);
       } else {
-        ss.B(o, a) = sigma[static_cast<std::size_t>(a)] * std::sqrt(c.k * T) * rate;
+        ss.B(o, a) = k.input_gain[static_cast<std::size_t>(a)] * rate(o);
       }
       ss.C(a, o + i) = c.c[static_cast<std::size_t>(i)];
     }
   }
-  const double b = params_.wingspan;
-  const double tau_p = 4.0 * b / (kPi * V);
-  const double tau_q = 4.0 * b / (kPi * V);
-  const double tau_r = 3.0 * b / (kPi * V);
-  const double gain_p = p_gain_ * s.sigma_w / (std::sqrt(V) * std::cbrt(s.L_w));
   const int ip = offset_[3];
   const int iq = offset_[4];
   const int ir = offset_[5];
-  ss.A(ip, ip) = -1.0 / tau_p;
-  ss.B(ip, 3) = gain_p / tau_p;
+  ss.A(ip, ip) = -rate(ip);
+  ss.B(ip, 3) = k.gain_p * rate(ip);
   ss.C(3, ip) = 1.0;
-  ss.A(iq, iq) = -1.0 / tau_q;
-  ss.A.row(iq) += ss.C.row(2) / tau_q;
-  ss.C.row(4) = -kPi / (4.0 * b) * ss.C.row(2);
-  ss.C(4, iq) += kPi / (4.0 * b);
-  ss.A(ir, ir) = -1.0 / tau_r;
-  ss.A.row(ir) += ss.C.row(1) / tau_r;
-  ss.C.row(5) = kPi / (3.0 * b) * ss.C.row(1);
-  ss.C(5, ir) -= kPi / (3.0 * b);
+  ss.A(iq, iq) = -rate(iq);
+  ss.A.row(iq) += ss.C.row(2) * rate(iq);
+  ss.C.row(4) = -pi_over_4b_ * ss.C.row(2);
+  ss.C(4, iq) += pi_over_4b_;
+  ss.A(ir, ir) = -rate(ir);
+  ss.A.row(ir) += ss.C.row(1) * rate(ir);
+  ss.C.row(5) = pi_over_3b_ * ss.C.row(1);
+  ss.C(5, ir) -= pi_over_3b_;
   return ss;
 }
 

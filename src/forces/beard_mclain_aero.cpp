@@ -15,6 +15,10 @@ namespace {
 /// Logistic function 1 / (1 + e^-x): exp overflows to inf for x < -709, which gives 0, never NaN.
 double logistic(double x) { return 1.0 / (1.0 + std::exp(-x)); }
 
+/// Largest M alpha0 for the one-exponential sigma: e^-350 = 1e-152 keeps E0 and E0 g well inside
+/// the normal range.
+constexpr double kSingleExpLimit = 350.0;
+
 }  // namespace
 
 std::string_view to_string(BeardMcLainDragModel m) {
@@ -114,12 +118,20 @@ BeardMcLainAero::BeardMcLainAero(const BeardMcLainAeroParams& params, const Refe
   geo_.validate();
   const double aspect_ratio = geo_.span * geo_.span / geo_.area;
   k_induced_ = 1.0 / (kPi * p_.e * aspect_ratio);
+  exp_minus_M_alpha0_ = std::exp(-p_.M * p_.alpha0);
 }
 
 double BeardMcLainAero::calc_sigma(double alpha) const {
   // (1 + A + B) / ((1 + A)(1 + B)) = 1 - AB / ((1 + A)(1 + B)) with A = e^-M(a-a0), B = e^M(a+a0),
-  // and A / (1 + A) = s(M (a0 - a)), B / (1 + B) = s(M (a0 + a)).
-  return 1.0 - logistic(p_.M * (p_.alpha0 - alpha)) * logistic(p_.M * (p_.alpha0 + alpha));
+  // and A / (1 + A) = s(M (a0 - a)), B / (1 + B) = s(M (a0 + a)). The product is even in alpha;
+  // with g = e^(-M |a|) <= 1: s(M (a0 + |a|)) = 1 / (1 + E0 g), s(M (a0 - |a|)) = g / (g + E0).
+  // E0 is a normal number when M a0 < kSingleExpLimit; beyond, the two logistics (no cancellation).
+  if (!(p_.M * p_.alpha0 < kSingleExpLimit)) {
+    return 1.0 - logistic(p_.M * (p_.alpha0 - alpha)) * logistic(p_.M * (p_.alpha0 + alpha));
+  }
+  const double g = std::exp(-p_.M * std::abs(alpha));
+  const double E0 = exp_minus_M_alpha0_;
+  return 1.0 - g / ((1.0 + E0 * g) * (g + E0));
 }
 
 double BeardMcLainAero::lift_static(double alpha, double sin_alpha, double cos_alpha) const {

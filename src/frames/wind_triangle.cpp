@@ -15,7 +15,9 @@ AirData calc_air_data(const Vec3& v_AB_B) {
   AirData out;
   out.airspeed = v_AB_B.norm();
   if (out.airspeed > 0.0) {
-    out.alpha = std::atan2(v_AB_B.z(), v_AB_B.x());
+    // atan(w/u) where u > 0 (every attached flight): the same angle as atan2 to an ulp of w/u, at
+    // half of glibc's atan2 cost (this runs in every derivative evaluation).
+    out.alpha = v_AB_B.x() > 0.0 ? std::atan(v_AB_B.z() / v_AB_B.x()) : std::atan2(v_AB_B.z(), v_AB_B.x());
     out.sin_beta = std::clamp(v_AB_B.y() / out.airspeed, -1.0, 1.0);
     out.beta = std::asin(out.sin_beta);
     // sqrt of the sum of squares: hypot's overflow protection is not needed for speeds.

@@ -146,11 +146,11 @@ class RunMonitor {
 SimResult run_rk4(const Model& model, const StateVector& x0, const SimSettings& s, const ControlSchedule& controls,
                   RunMonitor& mon) {
   Controls u = controls ? controls(0.0) : Controls{};
-  std::array<double, 6> noise{};
+  TurbulenceHold turbulence;  // noise and filter coefficients, held over each step
   TurbulenceNoise noise_source(s.seed);
   const bool turbulent = model.has_turbulence();
   const auto f = [&](double t, const StateVector& x, StateVector& xdot) {
-    model.calc_derivative(t, x, u, noise, xdot);
+    model.calc_derivative(t, x, u, turbulence, xdot);
   };
   Rk4Workspace ws;
   double t = 0.0;
@@ -170,7 +170,7 @@ SimResult run_rk4(const Model& model, const StateVector& x0, const SimSettings& 
       u = controls(t);
     }
     if (turbulent) {
-      noise = noise_source.draw(h);
+      turbulence.start_step(noise_source.draw(h));
     }
     if (rk4_step(f, t, x, h, ws) != StepStatus::ok) {
       mon.state_is_usable(t_prev + h, ws.x_tmp);

@@ -5,7 +5,9 @@
 /// de-mixer (surfaces back to elevator, aileron and rudder equivalents). docs/models.md,
 /// "Controls and actuators".
 
+#include <algorithm>
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -68,6 +70,9 @@ class ControlSystem {
   Deflections calc_deflections(const StateVector& x, const Controls& u) const;
   /// Actuator rates into xdot.
   void calc_state_derivative(const StateVector& x, const Controls& u, StateVector& xdot) const;
+  /// Both at once, with the commands mixed once: the effective deflections, and the actuator
+  /// rates into xdot (the derivative evaluation's form; equal to the two calls above).
+  Deflections calc_deflections_and_rates(const StateVector& x, const Controls& u, StateVector& xdot) const;
   /// Initial actuator states: each at its limited command (a settled actuator).
   void init_states(const Controls& u, StateVector& x) const;
 
@@ -76,12 +81,20 @@ class ControlSystem {
  private:
   /// Surface commands (mixer applied), limited, throttle last.
   std::array<double, kMaxSurfaces> mix(const Controls& u) const;
+  /// Deflections of the mixer's surfaces s (throttle last) as elevator, aileron, rudder equivalents.
+  Deflections demix(const std::array<double, kMaxSurfaces>& s) const;
+  /// Rate of lagged actuator i at position `delta` under the limited command `cmd`.
+  double actuator_rate(std::size_t i, double cmd, double delta) const {
+    return std::clamp((cmd - delta) * inv_tau_[i], -rate_limit_[i], rate_limit_[i]);
+  }
 
   ControlSystemParams params_;
   int n_ = 0;                                   // surfaces including the throttle
   std::array<int, kMaxSurfaces> state_index_{};  // -1 for an actuator without lag
   std::array<double, kMaxSurfaces> min_{};       // actuator limits, -inf / +inf past n_
   std::array<double, kMaxSurfaces> max_{};
+  std::array<double, kMaxSurfaces> inv_tau_{};     // 1 / time_constant of the lagged actuators
+  std::array<double, kMaxSurfaces> rate_limit_{};  // their rate limits
   int state_count_ = 0;
   int offset_ = -1;
 };

@@ -31,6 +31,23 @@ enum class FlightConditionDetail {
   full,      ///< also p_NoBo_N, w_NB_B and local_gravity for the logs
 };
 
+/// The turbulence input of one fixed integration step: the white noise, drawn once per step, and
+/// the shaping filters' coefficients (TurbulenceModel::Coefficients), which the step's first
+/// derivative evaluation sets from its mean airspeed and height and the step's later evaluations
+/// reuse. RK4's first evaluation is at the start of the step, so the coefficients are those of the
+/// step's start, held over the step with the noise as a discrete-time turbulence model holds them
+/// over a frame (docs/models.md, "Turbulence"). Call start_step before each step.
+struct TurbulenceHold {
+  std::array<double, 6> noise{};               ///< unit-intensity white noise held over the step
+  TurbulenceModel::Coefficients coefficients;  ///< valid when `set`
+  bool set = false;                            ///< false: the next evaluation sets the coefficients
+
+  void start_step(const std::array<double, 6>& step_noise) {
+    noise = step_noise;
+    set = false;
+  }
+};
+
 class Model {
  public:
   /// Takes ownership of the components. The extra states follow the 13 rigid-body states: first
@@ -74,6 +91,11 @@ class Model {
   void calc_derivative(double t, const StateVector& x, const Controls& u, StateVector& xdot) const {
     calc_derivative(t, x, u, std::array<double, 6>{}, xdot);
   }
+  /// The same in a fixed-step simulation: the noise and the filters' coefficients of `hold`, set by
+  /// the step's first evaluation when not yet set (TurbulenceHold). Without turbulence it equals
+  /// the noise form.
+  void calc_derivative(double t, const StateVector& x, const Controls& u, TurbulenceHold& hold,
+                       StateVector& xdot) const;
 
   /// True when the environment has continuous turbulence (the simulator then draws noise).
   bool has_turbulence() const { return env_.turbulence.has_value(); }
@@ -100,9 +122,17 @@ class Model {
   int state_count_ = StateIndex::kRigidBodyCount;
   int turbulence_offset_ = -1;
   int gust_offset_ = -1;
-  // Flat-Earth mapping of north/east to latitude/longitude at No (docs/models.md).
+  /// calc_flight_condition into fc. With xdot and hold (the derivative evaluation) it also writes
+  /// the actuator and turbulence-filter rates, which share the mixed commands and the filter
+  /// outputs with the deflections and the gust; both null for the flight condition alone.
+  void fill_flight_condition(double t, const StateVector& x, const Controls& u, FlightConditionDetail detail,
+                             FlightCondition& fc, StateVector* xdot, TurbulenceHold* hold) const;
+
+  // Flat-Earth mapping of north/east to latitude/longitude at No (docs/models.md), and its inverse.
   double north_per_lat_ = 1.0;
   double east_per_lon_ = 1.0;
+  double lat_per_north_ = 1.0;
+  double lon_per_east_ = 1.0;  // 0 at a pole (east_per_lon_ = 0), where the longitude stays o.lon
   // What calc_derivative asks of calc_flight_condition: rigid_body when nothing reads the air.
   FlightConditionDetail derivative_detail_ = FlightConditionDetail::dynamics;
 };

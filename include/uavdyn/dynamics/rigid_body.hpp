@@ -18,6 +18,8 @@ class RigidBody {
   explicit RigidBody(const MassProperties& props);
 
   double mass() const { return mass_; }
+  /// 1 / mass (1/kg), kept so that the equations of motion multiply instead of divide.
+  double inverse_mass() const { return inv_mass_; }
   const Mat3& I_Bo_B() const { return I_; }
   const Mat3& I_Bo_B_inv() const { return I_inv_; }
 
@@ -30,6 +32,7 @@ class RigidBody {
 
  private:
   double mass_;
+  double inv_mass_;
   Mat3 I_;
   Mat3 I_inv_;
 };

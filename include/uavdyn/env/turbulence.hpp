@@ -286,6 +286,16 @@ class TurbulenceModel {
   /// Names of the states in layout order ("turb_u_1", ...). Allocates; for logs and setup.
   std::vector<std::string> state_names() const;
 
+  /// The filters' coefficients at one mean airspeed and height: what the state derivative needs
+  /// of (V_mean, h), so that a fixed-step simulation can hold them over a step with the noise.
+  struct Coefficients {
+    std::array<double, kMaxStateCount> rate{};  ///< 1 / (tau_i T) of each cascade state; 1/tau of p, q, r (1/s)
+    std::array<double, 3> input_gain{};         ///< sigma sqrt(k T) of u, v, w (m/s per unit noise, sqrt(s))
+    double gain_p = 0.0;                        ///< H_p gain (rad/s per unit noise, sqrt(s))
+  };
+  /// Coefficients at the mean airspeed V_mean (raised to kTurbulenceMinAirspeed) and height h.
+  Coefficients calc_coefficients(double V_mean, double h) const;
+
   /// Derivative of the filter states. No allocation.
   /// @param x_turb the state_count() filter states
   /// @param noise white-noise samples of unit intensity (variance 1/h over a fixed step h)
@@ -307,6 +317,12 @@ class TurbulenceModel {
   /// for forms that need them.
   Gust calc_gust(const double* x_turb, double V_mean, double h) const;
 
+  /// calc_gust and calc_state_derivative in one pass over the states, with the coefficients given
+  /// (the derivative evaluation's form; with calc_coefficients(V_mean, h), the same results as
+  /// the two calls).
+  Gust calc_gust_and_state_derivative(const double* x_turb, const std::array<double, 6>& noise,
+                                      const Coefficients& k, double* xdot_turb) const;
+
   /// Scale lengths (8785C convention) and intensities the filters use at height h (m).
   TurbulenceScales calc_scales(double h) const;
 
@@ -327,11 +343,17 @@ class TurbulenceModel {
     std::array<double, 3> inv_tau{};  // 1 / tau_i, set by the constructor (last: make_cascades' initializers)
   };
   static std::array<Cascade, 3> make_cascades(TurbulenceForm form);
+  /// Filter outputs u_g, v_g, w_g: each cascade's sum c_i x_i.
+  std::array<double, 3> calc_outputs(const double* x_turb) const;
+  Gust make_gust(const double* x_turb, const std::array<double, 3>& y) const;
+  void calc_rates(const double* x_turb, const std::array<double, 3>& y, const std::array<double, 6>& noise,
+                  const Coefficients& k, double* xdot_turb) const;
 
   TurbulenceParams params_;
   TurbulenceScales direct_8785c_{};    // the direct scales in the 8785C convention
   std::array<Cascade, 3> cascades_{};  // u, v, w
   std::array<int, 6> offset_{};        // first state of u, v, w, p, q, r
+  std::array<double, kMaxStateCount> output_weight_{};  // c_i of each cascade state, in state order
   int state_count_ = 0;
   double p_gain_ = 0.0;  // sqrt(pi) sqrt(0.8) (pi / (4 b))^(1/6): H_p gain without sigma_w, V, L_w
   double pi_over_4b_ = 0.0;  // pi / (4 b) (1/m): 1 / tau_p = 1 / tau_q = pi V / (4 b)

@@ -110,7 +110,9 @@ class BeardMcLainAero final : public ForceComponent {
 
   /// Blending function sigma(alpha) of eq. 4.10 (0 attached flow, 1 fully stalled), alpha in rad.
   /// Evaluated as 1 - s(M (a0 - a)) s(M (a0 + a)) with the logistic s(x) = 1 / (1 + e^-x), which is
-  /// the same function and cannot overflow to inf / inf for any M and alpha.
+  /// the same function; sigma is even in alpha, and with g = e^(-M |alpha|) and E0 = e^(-M a0) the
+  /// product is g / ((1 + E0 g)(g + E0)): one exponential of a non-positive argument, so no
+  /// overflow to inf / inf for any M and alpha.
   double calc_sigma(double alpha) const;
   /// Static lift C_L(alpha) of eq. 4.9 (no rate or elevator term), alpha in rad.
   double calc_CL_alpha(double alpha) const;
@@ -126,6 +128,7 @@ class BeardMcLainAero final : public ForceComponent {
   BeardMcLainAeroParams p_;
   ReferenceGeometry geo_;
   double k_induced_ = 0.0;  // 1 / (pi e AR), AR = b^2 / S
+  double exp_minus_M_alpha0_ = 0.0;  // E0 = e^(-M alpha0) of calc_sigma
 };
 
 }  // namespace uavdyn

@@ -51,6 +51,11 @@ enum class StepStatus {
 /// Lower-case name of a status ("ok", "step_too_small", "nonfinite", "invalid_call").
 const char* to_string(StepStatus status);
 
+/// True when every entry of x is finite. x_i * 0 is 0 for a finite x_i and NaN for an infinite
+/// or NaN one, so the sum of the products is 0 exactly when all are finite: the same answer as
+/// Eigen's allFinite() in one vectorised pass (allFinite's reduction is a scalar loop).
+inline bool all_finite(const StateVector& x) { return (x.array() * 0.0).sum() == 0.0; }
+
 // ------------------------------------------------------------------------------------------------
 // Classical fourth-order Runge-Kutta
 // ------------------------------------------------------------------------------------------------
@@ -94,7 +99,7 @@ StepStatus rk4_step(F&& f, double& t, StateVector& x, double h, Rk4Workspace& ws
   ws.x_tmp = x + h * ws.k3;
   f(t + h, ws.x_tmp, ws.k4);
   ws.x_tmp = x + (h / 6.0) * (ws.k1 + 2.0 * ws.k2 + 2.0 * ws.k3 + ws.k4);
-  if (!ws.x_tmp.allFinite()) {
+  if (!all_finite(ws.x_tmp)) {
     return StepStatus::nonfinite;
   }
   x = ws.x_tmp;

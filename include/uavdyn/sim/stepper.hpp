@@ -116,7 +116,7 @@ class Stepper {
   StateVector x_prev_;
   Rk4Workspace ws_;
   TurbulenceNoise noise_source_;
-  std::array<double, 6> noise_{};  // white noise held over the current step (turbulence only)
+  TurbulenceHold turbulence_;  // noise and filter coefficients held over the current step (turbulence only)
   FlightCondition fc_;
   bool stopped_ = false;
   StopReason reason_ = StopReason::completed;

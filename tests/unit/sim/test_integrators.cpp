@@ -166,6 +166,29 @@ TEST(Rk4, NonFiniteCandidateLeavesStateUnchanged) {
   EXPECT_EQ(x[0], 1.0);
 }
 
+TEST(Rk4, AllFiniteAgreesWithEigenOnEveryKindOfEntry) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double big = std::numeric_limits<double>::max();
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  for (const std::vector<double>& v : std::vector<std::vector<double>>{
+           {}, {1.0}, {-0.0, 0.0}, {big, big, -big, big}, {tiny, -tiny}, {1.0, inf}, {-inf, 2.0}, {nan},
+           {1.0, 2.0, 3.0, nan, 5.0}, {big, -big, inf}, {inf, -inf}}) {
+    StateVector x(static_cast<Eigen::Index>(v.size()));
+    for (size_t i = 0; i < v.size(); ++i) {
+      x[static_cast<Eigen::Index>(i)] = v[i];
+    }
+    EXPECT_EQ(all_finite(x), x.allFinite()) << v.size();
+  }
+  // Every position of a single bad entry in a full-length vector.
+  for (int i = 0; i < kMaxStates; ++i) {
+    StateVector x = StateVector::Constant(kMaxStates, 1e300);
+    EXPECT_TRUE(all_finite(x));
+    x[i] = i % 2 == 0 ? nan : -inf;
+    EXPECT_FALSE(all_finite(x)) << i;
+  }
+}
+
 // ---- Dormand-Prince: accuracy -------------------------------------------------------------------
 DormandPrince45Settings tolerances(double rtol, double atol) {
   DormandPrince45Settings s;

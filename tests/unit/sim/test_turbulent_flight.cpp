@@ -3,6 +3,8 @@
 // adaptive integrator is refused.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -78,6 +80,66 @@ TEST(TurbulentFlight, SeedRepeatsBitForBitAndSeedsDiffer) {
     largest = std::max(largest, std::abs(a[i]));
   }
   EXPECT_GT(largest, 0.1);  // moderate turbulence at 300 m: sigma_w of order 1 m/s
+}
+
+// A state with the filters excited, at another speed and height than start().
+StateVector excited(const Model& m, double speed, double height) {
+  StateVector x = start(m);
+  x[3] = speed;
+  x[2] = -height;
+  for (int i = m.turbulence_offset(); i < m.state_count(); ++i) {
+    x[i] = 0.2 * (i - m.turbulence_offset() + 1);
+  }
+  return x;
+}
+
+TEST(TurbulentFlight, AnUnsetHoldGivesTheNoiseFormAndTakesThisEvaluationsCoefficients) {
+  const Model m = turbulent_model();
+  const std::array<double, 6> noise = {0.5, -1.0, 2.0, -0.7, 0.3, 0.1};
+  const StateVector x = excited(m, 25.0, 300.0);
+  StateVector a(m.state_count()), b(m.state_count());
+  m.calc_derivative(0.0, x, Controls{}, noise, a);
+  TurbulenceHold hold;
+  hold.start_step(noise);
+  m.calc_derivative(0.0, x, Controls{}, hold, b);
+  EXPECT_EQ(a, b);
+  ASSERT_TRUE(hold.set);
+  // The held coefficients are the filters' at this state's mean airspeed (no gust in it) and height.
+  const TurbulenceModel::Coefficients k = m.environment().turbulence->calc_coefficients(25.0, 300.0);
+  for (int i = 0; i < m.environment().turbulence->state_count(); ++i) {
+    EXPECT_NEAR(hold.coefficients.rate[static_cast<size_t>(i)], k.rate[static_cast<size_t>(i)], 1e-12) << i;
+  }
+  EXPECT_NEAR(hold.coefficients.gain_p, k.gain_p, 1e-15);
+}
+
+TEST(TurbulentFlight, ASetHoldKeepsItsCoefficientsAndChangesOnlyTheFilterRates) {
+  const Model m = turbulent_model();
+  const TurbulenceModel& turb = *m.environment().turbulence;
+  const std::array<double, 6> noise = {0.5, -1.0, 2.0, -0.7, 0.3, 0.1};
+  TurbulenceHold hold;
+  hold.start_step(noise);
+  StateVector xdot(m.state_count());
+  m.calc_derivative(0.0, excited(m, 25.0, 300.0), Controls{}, hold, xdot);  // sets the hold at 25 m/s, 300 m
+  // Later in the step: another speed and height.
+  const StateVector x = excited(m, 20.0, 150.0);
+  StateVector held(m.state_count()), fresh(m.state_count());
+  m.calc_derivative(0.005, x, Controls{}, hold, held);
+  m.calc_derivative(0.005, x, Controls{}, noise, fresh);
+  const int o = m.turbulence_offset();
+  const int n = turb.state_count();
+  // The airframe sees the same gust either way (the gust depends on the filter states only).
+  EXPECT_EQ(held.head(o), fresh.head(o));
+  // The filters run with the step's coefficients, those of 25 m/s and 300 m ...
+  std::vector<double> expected(static_cast<size_t>(n)), now(static_cast<size_t>(n));
+  turb.calc_state_derivative(x.data() + o, noise, 25.0, 300.0, expected.data());
+  turb.calc_state_derivative(x.data() + o, noise, 20.0, 150.0, now.data());
+  for (int i = 0; i < n; ++i) {
+    EXPECT_NEAR(held[o + i], expected[static_cast<size_t>(i)], 1e-12 * std::abs(expected[static_cast<size_t>(i)]))
+        << i;
+    EXPECT_NEAR(fresh[o + i], now[static_cast<size_t>(i)], 1e-12 * std::abs(now[static_cast<size_t>(i)])) << i;
+  }
+  // ... which differ from those of the state (T = L / V changes with both).
+  EXPECT_GT(std::abs(held[o] - fresh[o]), 1e-3 * std::abs(fresh[o]));
 }
 
 TEST(TurbulentFlight, AdaptiveIntegratorIsRefused) {
