@@ -15,6 +15,7 @@ option(UAVDYN_BUILD_PYTHON "Build the Python package (pybind11 module uavdyn._ua
 
 include(GNUInstallDirs)
 include(cmake/uavdyn_warnings.cmake)
+include(cmake/uavdyn_lto.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)

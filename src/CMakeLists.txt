@@ -9,3 +9,4 @@ target_include_directories(uavdyn
 target_link_libraries(uavdyn PUBLIC Eigen3::Eigen PRIVATE fmt::fmt yaml-cpp $<BUILD_INTERFACE:uavdyn_warnings>)
 target_compile_features(uavdyn PUBLIC cxx_std_20)
 set_target_properties(uavdyn PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(uavdyn PRIVATE ${UAVDYN_FAT_LTO_OBJECTS})  # empty without LTO (cmake/uavdyn_lto.cmake)

@@ -33,7 +33,10 @@ constexpr CliVariable kCliVariables[] = {
 std::string cli_variable_list() {
   std::string out;
   for (const CliVariable& c : kCliVariables) {
-    out += (out.empty() ? "" : ", ") + std::string(c.name);
+    if (!out.empty()) {
+      out += ", ";
+    }
+    out += c.name;
   }
   return out;
 }

@@ -35,7 +35,10 @@ std::string free_names(const TrimSpec& spec) {
   std::string out;
   for (int i = 0; i < kTrimVariableCount; ++i) {
     if (spec.free[static_cast<std::size_t>(i)]) {
-      out += (out.empty() ? "" : ", ") + std::string(trim_variable_name(static_cast<TrimVariable>(i)));
+      if (!out.empty()) {
+        out += ", ";
+      }
+      out += trim_variable_name(static_cast<TrimVariable>(i));
     }
   }
   return out.empty() ? "none" : out;

@@ -52,6 +52,7 @@ ControlSystem::ControlSystem(const ControlSystemParams& params) : params_(params
     min_[static_cast<size_t>(i)] = params_.actuators[static_cast<size_t>(i)].min;
     max_[static_cast<size_t>(i)] = params_.actuators[static_cast<size_t>(i)].max;
   }
+  state_index_.fill(-1);  // also past n_, where the fixed-count loops below find no actuator
   for (int i = 0; i < n_; ++i) {
     const ActuatorParams& a = params_.actuators[static_cast<size_t>(i)];
     state_index_[static_cast<size_t>(i)] = a.time_constant > 0.0 ? state_count_++ : -1;
@@ -117,10 +118,10 @@ Deflections ControlSystem::demix(const std::array<double, kMaxSurfaces>& s) cons
 
 Deflections ControlSystem::calc_deflections(const StateVector& x, const Controls& u) const {
   std::array<double, kMaxSurfaces> s = mix(u);
-  for (int i = 0; i < n_; ++i) {
-    const int k = state_index_[static_cast<size_t>(i)];
+  for (size_t i = 0; i < kMaxSurfaces; ++i) {  // a fixed count: unrolled, s stays in registers
+    const int k = state_index_[i];
     if (k >= 0) {
-      s[static_cast<size_t>(i)] = x[offset_ + k];
+      s[i] = x[offset_ + k];
     }
   }
   return demix(s);
@@ -128,23 +129,23 @@ Deflections ControlSystem::calc_deflections(const StateVector& x, const Controls
 
 void ControlSystem::calc_state_derivative(const StateVector& x, const Controls& u, StateVector& xdot) const {
   if (state_count_ > 0) {
-    (void)calc_deflections_and_rates(x, u, xdot);
+    Deflections unused;
+    calc_deflections_and_rates(x, u, unused, xdot);
   }
 }
 
-Deflections ControlSystem::calc_deflections_and_rates(const StateVector& x, const Controls& u,
-                                                      StateVector& xdot) const {
+void ControlSystem::calc_deflections_and_rates(const StateVector& x, const Controls& u, Deflections& d,
+                                               StateVector& xdot) const {
   std::array<double, kMaxSurfaces> s = mix(u);  // the limited commands, then the deflections
-  for (int i = 0; i < n_; ++i) {
-    const auto si = static_cast<size_t>(i);
-    const int k = state_index_[si];
+  for (size_t i = 0; i < kMaxSurfaces; ++i) {   // a fixed count: unrolled, s stays in registers
+    const int k = state_index_[i];
     if (k >= 0) {
       const double delta = x[offset_ + k];
-      xdot[offset_ + k] = actuator_rate(si, s[si], delta);
-      s[si] = delta;
+      xdot[offset_ + k] = actuator_rate(i, s[i], delta);
+      s[i] = delta;
     }
   }
-  return demix(s);
+  d = demix(s);
 }
 
 void ControlSystem::init_states(const Controls& u, StateVector& x) const {

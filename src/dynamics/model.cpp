@@ -78,8 +78,11 @@ void Model::fill_flight_condition(double t, const StateVector& x, const Controls
       controls_.calc_state_derivative(x, u, *xdot);
     }
   } else {
-    fc.deflections = xdot != nullptr ? controls_.calc_deflections_and_rates(x, u, *xdot)
-                                     : controls_.calc_deflections(x, u);
+    if (xdot != nullptr) {
+      controls_.calc_deflections_and_rates(x, u, fc.deflections, *xdot);
+    } else {
+      fc.deflections = controls_.calc_deflections(x, u);
+    }
   }
   const Vec3 p = x.segment<3>(StateIndex::kPosition);
   fc.v_B = x.segment<3>(StateIndex::kVelocity);

@@ -161,8 +161,6 @@ ConstantAtmosphere::ConstantAtmosphere(const ConstantAtmosphereParams& params) :
   state_ = make_state(params_.temperature, params_.temperature, params_.pressure, params_.density, kUs1976R);
 }
 
-AtmosphereState ConstantAtmosphere::calc(double /*z*/) const { return state_; }
-
 namespace {
 std::variant<Us1976Atmosphere, ConstantAtmosphere> make_atmosphere(const AtmosphereParams& params) {
   if (const auto* us = std::get_if<Us1976Params>(&params)) {

@@ -70,9 +70,9 @@ class ControlSystem {
   Deflections calc_deflections(const StateVector& x, const Controls& u) const;
   /// Actuator rates into xdot.
   void calc_state_derivative(const StateVector& x, const Controls& u, StateVector& xdot) const;
-  /// Both at once, with the commands mixed once: the effective deflections, and the actuator
-  /// rates into xdot (the derivative evaluation's form; equal to the two calls above).
-  Deflections calc_deflections_and_rates(const StateVector& x, const Controls& u, StateVector& xdot) const;
+  /// Both at once, with the commands mixed once: the effective deflections into d, and the
+  /// actuator rates into xdot (the derivative evaluation's form; equal to the two calls above).
+  void calc_deflections_and_rates(const StateVector& x, const Controls& u, Deflections& d, StateVector& xdot) const;
   /// Initial actuator states: each at its limited command (a settled actuator).
   void init_states(const Controls& u, StateVector& x) const;
 
@@ -90,7 +90,7 @@ class ControlSystem {
 
   ControlSystemParams params_;
   int n_ = 0;                                   // surfaces including the throttle
-  std::array<int, kMaxSurfaces> state_index_{};  // -1 for an actuator without lag
+  std::array<int, kMaxSurfaces> state_index_{};  // -1 for an actuator without lag, and past n_
   std::array<double, kMaxSurfaces> min_{};       // actuator limits, -inf / +inf past n_
   std::array<double, kMaxSurfaces> max_{};
   std::array<double, kMaxSurfaces> inv_tau_{};     // 1 / time_constant of the lagged actuators

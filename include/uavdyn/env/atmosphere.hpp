@@ -180,7 +180,11 @@ class ConstantAtmosphere {
 
   /// The state of the air.
   /// @param z geometric altitude (m), ignored
-  AtmosphereState calc(double z) const;
+  /// Inline, so that the derivative copies the state straight into its flight condition.
+  AtmosphereState calc(double z) const {
+    (void)z;
+    return state_;
+  }
 
   const ConstantAtmosphereParams& params() const { return params_; }
 

@@ -14,15 +14,18 @@ struct AxisAngle {
   double angle = 0.0;         ///< rotation angle (rad), in [0, pi] when produced by uavdyn
 };
 
-/// R_NB = I + 2 qw S(qv) + 2 S(qv)^2 from a unit quaternion q_NB (normalized first).
+/// R_NB = I + 2 qw S(qv) + 2 S(qv)^2 from the unit quaternion q_NB / |q_NB| (the identity for
+/// q = 0). Evaluated in the homogeneous form, with s = 2 / |q|^2 in place of the 2 of a unit q:
+/// the same matrix without the square root and the four divisions of normalizing.
 /// Inline: it runs in every derivative evaluation.
 inline Mat3 calc_R_from_q(const Quat& q_NB) {
-  const Quat q = q_NB.normalized();
-  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  const double w = q_NB.w(), x = q_NB.x(), y = q_NB.y(), z = q_NB.z();
+  const double n2 = w * w + x * x + y * y + z * z;
+  const double s = n2 > 0.0 ? 2.0 / n2 : 0.0;
   Mat3 R;
-  R << 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),  //
-      2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),   //
-      2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y);
+  R << 1 - s * (y * y + z * z), s * (x * y - w * z), s * (x * z + w * y),  //
+      s * (x * y + w * z), 1 - s * (x * x + z * z), s * (y * z - w * x),   //
+      s * (x * z - w * y), s * (y * z + w * x), 1 - s * (x * x + y * y);
   return R;
 }
 

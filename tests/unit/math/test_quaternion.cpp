@@ -122,6 +122,9 @@ TEST(Quaternion, DcmNormalizesItsInput) {
   const Quat q = Quat(0.3, -0.5, 0.1, 0.8).normalized();
   const Quat q_scaled(2.5 * q.w(), 2.5 * q.x(), 2.5 * q.y(), 2.5 * q.z());
   EXPECT_LE(max_abs(calc_R_from_q(q_scaled) - q.toRotationMatrix()), kDcmTol);
+  const Quat q_small(1e-150 * q.w(), 1e-150 * q.x(), 1e-150 * q.y(), 1e-150 * q.z());
+  EXPECT_LE(max_abs(calc_R_from_q(q_small) - q.toRotationMatrix()), kDcmTol);
+  EXPECT_EQ(calc_R_from_q(Quat(0.0, 0.0, 0.0, 0.0)), Mat3::Identity());  // documented: no NaN
 }
 
 TEST(Quaternion, HamiltonProductComposesLikeDcms) {
@@ -323,9 +326,17 @@ TEST(Quaternion, EulerFromQuaternionNearGimbalLock) {
 }
 
 TEST(Quaternion, QuaternionToEulerToQuaternionRandom) {
+  // Near gimbal lock the round trip is ill-conditioned: roll and yaw come from DCM elements of
+  // size cos(pitch), so an error of one ulp in one element (the DCM's own rounding) moves them by
+  // ~ulp / cos(pitch) and the rebuilt quaternion by half that. Seen at pitch -89.80 deg: DCM
+  // elements within 1 ulp of the correctly rounded ones, round trip 2.5e-14. The bound below
+  // allows 4 ulp in the DCM: 4.4e-16 / cos(pitch), 1.3e-13 there, below kQuatTol off gimbal lock.
+  constexpr double kDcmUlps = 4.0 * std::numeric_limits<double>::epsilon();
   for (const Quat& q : random_quaternions(2000, 5)) {
-    const Quat back = calc_q_from_euler(calc_euler_from_q(q));
-    EXPECT_LE(quat_dist(back, q), kQuatTol);
+    const EulerAngles e = calc_euler_from_q(q);
+    const Quat back = calc_q_from_euler(e);
+    const double tol = kQuatTol + 0.5 * kDcmUlps / std::abs(std::cos(e.pitch));
+    EXPECT_LE(quat_dist(back, q), tol) << to_string(e);
   }
 }
 
