@@ -76,22 +76,18 @@ std::vector<std::string> ControlSystem::state_names() const {
 }
 
 std::array<double, ControlSystem::kMaxSurfaces> ControlSystem::mix(const Controls& u) const {
-  std::array<double, kMaxSurfaces> c{};
+  // Each surface limited as it is mixed (no array written and read back).
+  const auto lim = [this](std::size_t i, double c) { return std::clamp(c, min_[i], max_[i]); };
   switch (params_.mixer) {
-    case MixerKind::conventional:
-      c = {u.elevator, u.aileron, u.rudder, u.flaps, u.throttle};
-      break;
     case MixerKind::elevon:
-      c = {u.elevator - u.aileron, u.elevator + u.aileron, u.throttle, 0.0, 0.0};
-      break;
+      return {lim(0, u.elevator - u.aileron), lim(1, u.elevator + u.aileron), lim(2, u.throttle), 0.0, 0.0};
     case MixerKind::vtail:
-      c = {u.elevator + u.rudder, u.elevator - u.rudder, u.aileron, u.flaps, u.throttle};
+      return {lim(0, u.elevator + u.rudder), lim(1, u.elevator - u.rudder), lim(2, u.aileron), lim(3, u.flaps),
+              lim(4, u.throttle)};
+    case MixerKind::conventional:
       break;
   }
-  for (size_t i = 0; i < kMaxSurfaces; ++i) {  // a fixed count the compiler unrolls
-    c[i] = std::clamp(c[i], min_[i], max_[i]);
-  }
-  return c;
+  return {lim(0, u.elevator), lim(1, u.aileron), lim(2, u.rudder), lim(3, u.flaps), lim(4, u.throttle)};
 }
 
 Deflections ControlSystem::demix(const std::array<double, kMaxSurfaces>& s) const {

@@ -6,6 +6,15 @@
 #include "uavdyn/frames/wind_triangle.hpp"
 #include "uavdyn/math/quaternion.hpp"
 
+// The flight condition of every derivative evaluation: GCC otherwise leaves Eigen's small matrix
+// products in it as calls, whose arguments go through memory (a store read back at another width
+// stalls the pipeline).
+#if defined(__GNUC__) && !defined(__clang__)
+#define UAVDYN_FLATTEN [[gnu::flatten]]
+#else
+#define UAVDYN_FLATTEN
+#endif
+
 namespace uavdyn {
 
 Model::Model(const RigidBody& body, const Environment& env, std::vector<std::unique_ptr<ForceComponent>> components,
@@ -69,7 +78,7 @@ FlightCondition Model::calc_flight_condition(double t, const StateVector& x, con
   return fc;
 }
 
-void Model::fill_flight_condition(double t, const StateVector& x, const Controls& u, FlightConditionDetail detail,
+UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x, const Controls& u, FlightConditionDetail detail,
                                   FlightCondition& fc, StateVector* xdot, TurbulenceHold* hold) const {
   fc.t = t;
   const bool rigid_body_only = detail == FlightConditionDetail::rigid_body;
@@ -84,21 +93,26 @@ void Model::fill_flight_condition(double t, const StateVector& x, const Controls
       fc.deflections = controls_.calc_deflections(x, u);
     }
   }
+  // The products below read these locals, not the fields just stored (a store read back at
+  // another width stalls the pipeline).
   const Vec3 p = x.segment<3>(StateIndex::kPosition);
-  fc.v_B = x.segment<3>(StateIndex::kVelocity);
+  const Vec3 v_B = x.segment<3>(StateIndex::kVelocity);
+  const Mat3 R_XB = calc_R_from_q(from_wxyz(x.segment<4>(StateIndex::kQuaternion)));
+  fc.v_B = v_B;
   fc.w_IB_B = x.segment<3>(StateIndex::kRates);
-  fc.R_XB = calc_R_from_q(from_wxyz(x.segment<4>(StateIndex::kQuaternion)));
+  fc.R_XB = R_XB;
   const bool full = detail == FlightConditionDetail::full;
   const double omega = env_.earth.rotation_rate();
 
   Vec3 w_EB_B = fc.w_IB_B;
+  Mat3 R_NB = R_XB;
   if (env_.earth.kind == EarthKind::flat) {
     const Geodetic& o = env_.earth.origin;
     fc.p_NoBo_N = p;
     fc.geo.lat = o.lat + p.x() * lat_per_north_;
     fc.geo.lon = east_per_lon_ > 0.0 ? wrap_pi(o.lon + p.y() * lon_per_east_) : o.lon;
     fc.geo.h = o.h - p.z();
-    fc.R_NB = fc.R_XB;
+    fc.R_NB = R_XB;
     fc.w_NB_B = fc.w_IB_B;
     fc.gravity = std::get<FlatGravityModel>(env_.gravity).calc_gravity_N(fc.geo);
     if (full) {
@@ -111,23 +125,25 @@ void Model::fill_flight_condition(double t, const StateVector& x, const Controls
     }
     fc.geo = calc_geodetic(p, env_.earth.ellipsoid);
     const Mat3 R_EN = calc_R_EN(fc.geo.lat, fc.geo.lon);
-    fc.R_NB = R_EN.transpose() * fc.R_XB;
-    w_EB_B -= fc.R_XB.transpose() * Vec3(0.0, 0.0, omega);
+    R_NB = R_EN.transpose() * R_XB;
+    fc.R_NB = R_NB;
+    w_EB_B -= R_XB.transpose() * Vec3(0.0, 0.0, omega);
     if (full) {
       fc.p_NoBo_N = ned_.calc_p_NoP_N(p);
-      const Vec3 v_NB_N = fc.R_NB * fc.v_B;
-      fc.w_NB_B = w_EB_B - fc.R_NB.transpose() * calc_transport_rate(fc.geo, v_NB_N, env_.earth.ellipsoid);
+      const Vec3 v_NB_N = R_NB * v_B;
+      fc.w_NB_B = w_EB_B - R_NB.transpose() * calc_transport_rate(fc.geo, v_NB_N, env_.earth.ellipsoid);
       fc.local_gravity = fc.gravity.norm();  // gravitation, as the NESC check-cases report it
     }
   }
   if (rigid_body_only) {
     return;
   }
-  fc.v_NB_N = fc.R_NB * fc.v_B;
+  fc.v_NB_N = R_NB * v_B;
   fc.w_AB_B = w_EB_B;  // the air mass turns with the Earth
-  fc.atmosphere = env_.atmosphere.calc(fc.geo.h);
-  fc.v_NA_N = env_.wind.calc_wind_N(fc.geo.h);
-  fc.v_AB_B = fc.v_B - fc.R_NB.transpose() * fc.v_NA_N;
+  env_.atmosphere.calc(fc.geo.h, fc.atmosphere);
+  const Vec3 v_NA_N = env_.wind.calc_wind_N(fc.geo.h);
+  fc.v_NA_N = v_NA_N;
+  fc.v_AB_B = v_B - R_NB.transpose() * v_NA_N;
   fc.mean_airspeed = fc.v_AB_B.norm();
   if (env_.turbulence) {
     // Shaped with the mean airspeed, never with one that already contains the gust.

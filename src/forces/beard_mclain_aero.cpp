@@ -176,9 +176,10 @@ AeroCoefficients BeardMcLainAero::calc_coefficients(const FlightCondition& fc) c
 Wrench BeardMcLainAero::calc_wrench(const FlightCondition& fc, const Controls& u, const StateVector& x) const {
   (void)u, (void)x;
   const AeroCoefficients k = calc_coefficients(fc);
-  const Wrench F_P_B =
+  Wrench w =
       calc_stability_axes_wrench(k, fc.qbar * geo_.area, geo_.span, geo_.chord, fc.air.cos_alpha, fc.air.sin_alpha);
-  return shift_to_cg(F_P_B, p_.p_BoP_B);
+  shift_to_cg_in_place(w, p_.p_BoP_B);
+  return w;
 }
 
 }  // namespace uavdyn

@@ -185,6 +185,8 @@ class ConstantAtmosphere {
     (void)z;
     return state_;
   }
+  /// The state of the air (at every altitude).
+  const AtmosphereState& state() const { return state_; }
 
   const ConstantAtmosphereParams& params() const { return params_; }
 
@@ -212,6 +214,15 @@ class AtmosphereModel {
   /// @param z geometric altitude (m); see each model for its range
   AtmosphereState calc(double z) const {
     return std::visit([z](const auto& m) { return m.calc(z); }, model_);
+  }
+  /// The same, written into `out` (the derivative's form: the constant state is copied straight
+  /// from the model, not through a temporary that is read back at once).
+  void calc(double z, AtmosphereState& out) const {
+    if (const auto* constant = std::get_if<ConstantAtmosphere>(&model_)) {
+      out = constant->state();
+    } else {
+      out = std::get<Us1976Atmosphere>(model_).calc(z);
+    }
   }
 
   /// The model itself, for reading its parameters.

@@ -25,4 +25,12 @@ inline Wrench shift_to_cg(const Wrench& F_P_B, const Vec3& p_BoP_B) {
   return {F_P_B.F_B, F_P_B.M_B + p_BoP_B.cross(F_P_B.F_B)};
 }
 
+/// The same in place: w about P becomes w about Bo. P at Bo (an exact zero offset) leaves w as it
+/// is, so a force model returns its wrench as computed, not re-read for a zero cross product.
+inline void shift_to_cg_in_place(Wrench& w, const Vec3& p_BoP_B) {
+  if (!(p_BoP_B.array() == 0.0).all()) {
+    w.M_B += p_BoP_B.cross(w.F_B);
+  }
+}
+
 }  // namespace uavdyn
