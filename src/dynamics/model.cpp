@@ -78,8 +78,9 @@ FlightCondition Model::calc_flight_condition(double t, const StateVector& x, con
   return fc;
 }
 
-UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x, const Controls& u, FlightConditionDetail detail,
-                                  FlightCondition& fc, StateVector* xdot, TurbulenceHold* hold) const {
+UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x, const Controls& u,
+                                                 FlightConditionDetail detail, FlightCondition& fc, StateVector* xdot,
+                                                 TurbulenceHold* hold) const {
   fc.t = t;
   const bool rigid_body_only = detail == FlightConditionDetail::rigid_body;
   if (rigid_body_only) {

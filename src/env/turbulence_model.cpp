@@ -86,8 +86,7 @@ struct CascadeLayout {
 
   /// u_g, v_g, w_g (c: the output weights, flat in state order).
   static std::array<double, 3> outputs(const double* c, const double* x) {
-    return {cascade_output<Nu>(c, x), cascade_output<Nv>(c + Nu, x + Nu),
-            cascade_output<Nw>(c + Nu + Nv, x + Nu + Nv)};
+    return {cascade_output<Nu>(c, x), cascade_output<Nv>(c + Nu, x + Nu), cascade_output<Nw>(c + Nu + Nv, x + Nu + Nv)};
   }
 
   static void rates(const double* rate, const std::array<double, 3>& drive, const double* x, double* xdot) {
@@ -248,8 +247,7 @@ TurbulenceModel::Coefficients TurbulenceModel::calc_coefficients(double V_mean, 
 }
 
 void TurbulenceModel::calc_rates(const double* x_turb, const std::array<double, 3>& y,
-                                 const std::array<double, 6>& noise, const Coefficients& k,
-                                 double* xdot_turb) const {
+                                 const std::array<double, 6>& noise, const Coefficients& k, double* xdot_turb) const {
   // cascades: (in - x_i) / (tau_i T), in = sigma sqrt(k T) n for the first state, else the previous
   const std::array<double, 3> drive = {k.input_gain[0] * noise[0], k.input_gain[1] * noise[1],
                                        k.input_gain[2] * noise[2]};

@@ -36,7 +36,8 @@ enum class FlightConditionDetail {
 /// derivative evaluation sets from its mean airspeed and height and the step's later evaluations
 /// reuse. RK4's first evaluation is at the start of the step, so the coefficients are those of the
 /// step's start, held over the step with the noise as a discrete-time turbulence model holds them
-/// over a frame (docs/models.md, "Turbulence"). Call start_step before each step.
+/// over a frame (docs/models.md, "Turbulence in the equations of motion"). Call start_step before
+/// each step.
 struct TurbulenceHold {
   std::array<double, 6> noise{};               ///< unit-intensity white noise held over the step
   TurbulenceModel::Coefficients coefficients;  ///< valid when `set`

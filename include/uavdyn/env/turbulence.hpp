@@ -320,8 +320,8 @@ class TurbulenceModel {
   /// calc_gust and calc_state_derivative in one pass over the states, with the coefficients given
   /// (the derivative evaluation's form; with calc_coefficients(V_mean, h), the same results as
   /// the two calls).
-  Gust calc_gust_and_state_derivative(const double* x_turb, const std::array<double, 6>& noise,
-                                      const Coefficients& k, double* xdot_turb) const;
+  Gust calc_gust_and_state_derivative(const double* x_turb, const std::array<double, 6>& noise, const Coefficients& k,
+                                      double* xdot_turb) const;
 
   /// Scale lengths (8785C convention) and intensities the filters use at height h (m).
   TurbulenceScales calc_scales(double h) const;

@@ -133,17 +133,17 @@ TEST(ControlSystem, DeflectionsAndRatesInOnePassEqualTheTwoCalls) {
   cs.set_state_offset(13);
   ASSERT_EQ(cs.state_count(), 3);
   StateVector x = StateVector::Zero(16);
-  x[13] = 0.1, x[14] = -0.05, x[15] = 0.3;  // right, left, throttle
+  x[13] = 0.1, x[14] = -0.05, x[15] = 0.3;    // right, left, throttle
   const Controls u{0.2, 0.1, 0.0, 0.8, 0.0};  // right = e - a = 0.1, left = e + a = 0.3
   Deflections d;
   StateVector xd = StateVector::Constant(16, -7.0);
   cs.calc_deflections_and_rates(x, u, d, xd);
-  EXPECT_NEAR(xd[13], 0.0, kExact);             // (0.1 - 0.1) / 0.02
-  EXPECT_EQ(xd[14], 5.0);                       // (0.3 + 0.05) / 0.04 = 8.75, limited
-  EXPECT_NEAR(xd[15], 5.0, 1e-14);              // (0.8 - 0.3) / 0.1
-  EXPECT_EQ(xd[12], -7.0);                      // nothing else written
-  EXPECT_NEAR(d.elevator, 0.025, kExact);       // (right + left) / 2
-  EXPECT_NEAR(d.aileron, -0.075, kExact);       // (left - right) / 2
+  EXPECT_NEAR(xd[13], 0.0, kExact);        // (0.1 - 0.1) / 0.02
+  EXPECT_EQ(xd[14], 5.0);                  // (0.3 + 0.05) / 0.04 = 8.75, limited
+  EXPECT_NEAR(xd[15], 5.0, 1e-14);         // (0.8 - 0.3) / 0.1
+  EXPECT_EQ(xd[12], -7.0);                 // nothing else written
+  EXPECT_NEAR(d.elevator, 0.025, kExact);  // (right + left) / 2
+  EXPECT_NEAR(d.aileron, -0.075, kExact);  // (left - right) / 2
   EXPECT_EQ(d.throttle, 0.3);
   const Deflections d2 = cs.calc_deflections(x, u);
   StateVector xd2 = StateVector::Constant(16, -7.0);

@@ -171,9 +171,11 @@ TEST(Rk4, AllFiniteAgreesWithEigenOnEveryKindOfEntry) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double big = std::numeric_limits<double>::max();
   const double tiny = std::numeric_limits<double>::denorm_min();
-  for (const std::vector<double>& v : std::vector<std::vector<double>>{
-           {}, {1.0}, {-0.0, 0.0}, {big, big, -big, big}, {tiny, -tiny}, {1.0, inf}, {-inf, 2.0}, {nan},
-           {1.0, 2.0, 3.0, nan, 5.0}, {big, -big, inf}, {inf, -inf}}) {
+  const std::vector<std::vector<double>> cases = {
+      {},         {1.0},       {-0.0, 0.0}, {big, big, -big, big},     {tiny, -tiny},
+      {1.0, inf}, {-inf, 2.0}, {nan},       {1.0, 2.0, 3.0, nan, 5.0}, {big, -big, inf},
+      {inf, -inf}};
+  for (const std::vector<double>& v : cases) {
     StateVector x(static_cast<Eigen::Index>(v.size()));
     for (size_t i = 0; i < v.size(); ++i) {
       x[static_cast<Eigen::Index>(i)] = v[i];

@@ -134,8 +134,7 @@ TEST(TurbulentFlight, ASetHoldKeepsItsCoefficientsAndChangesOnlyTheFilterRates) 
   turb.calc_state_derivative(x.data() + o, noise, 25.0, 300.0, expected.data());
   turb.calc_state_derivative(x.data() + o, noise, 20.0, 150.0, now.data());
   for (int i = 0; i < n; ++i) {
-    EXPECT_NEAR(held[o + i], expected[static_cast<size_t>(i)], 1e-12 * std::abs(expected[static_cast<size_t>(i)]))
-        << i;
+    EXPECT_NEAR(held[o + i], expected[static_cast<size_t>(i)], 1e-12 * std::abs(expected[static_cast<size_t>(i)])) << i;
     EXPECT_NEAR(fresh[o + i], now[static_cast<size_t>(i)], 1e-12 * std::abs(now[static_cast<size_t>(i)])) << i;
   }
   // ... which differ from those of the state (T = L / V changes with both).
