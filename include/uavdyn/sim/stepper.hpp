@@ -16,8 +16,9 @@
 /// - nonfinite: the new state has a NaN or an infinity; the state stays at the start of the step;
 /// - atmosphere_range: the height left the atmosphere model's valid range.
 /// With continuous turbulence (Model::has_turbulence()), each step draws six white-noise samples
-/// of variance 1/h from a TurbulenceNoise seeded with `seed` and holds them over the step, as
-/// simulate() does; reset() restarts the stream, so the same seed and steps give the same gusts.
+/// of variance 1/h from a TurbulenceNoise seeded with `seed` and holds them, with the filters'
+/// coefficients of the step's start (TurbulenceHold), over the step, as simulate() does; reset()
+/// restarts the stream, so the same seed and steps give the same gusts.
 /// There is no end time: the caller decides when to stop. After a stop, step() does nothing until
 /// reset().
 ///
