@@ -10,3 +10,6 @@ target_link_libraries(uavdyn PUBLIC Eigen3::Eigen PRIVATE fmt::fmt yaml-cpp $<BU
 target_compile_features(uavdyn PUBLIC cxx_std_20)
 set_target_properties(uavdyn PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(uavdyn PRIVATE ${UAVDYN_FAT_LTO_OBJECTS})  # empty without LTO (cmake/uavdyn_lto.cmake)
+# The library never reads errno: sqrt compiles to the instruction alone, without the branch to the
+# library call that would set errno for a negative argument (the result is the same NaN).
+target_compile_options(uavdyn PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)

@@ -117,6 +117,7 @@ UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x,
     fc.w_NB_B = fc.w_IB_B;
     fc.gravity = std::get<FlatGravityModel>(env_.gravity).calc_gravity_N(fc.geo);
     if (full) {
+      fc.v_NB_N = R_XB * v_B;
       fc.local_gravity = fc.gravity.norm();
     }
   } else {
@@ -132,6 +133,7 @@ UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x,
     if (full) {
       fc.p_NoBo_N = ned_.calc_p_NoP_N(p);
       const Vec3 v_NB_N = R_NB * v_B;
+      fc.v_NB_N = v_NB_N;
       fc.w_NB_B = w_EB_B - R_NB.transpose() * calc_transport_rate(fc.geo, v_NB_N, env_.earth.ellipsoid);
       fc.local_gravity = fc.gravity.norm();  // gravitation, as the NESC check-cases report it
     }
@@ -139,12 +141,14 @@ UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x,
   if (rigid_body_only) {
     return;
   }
-  fc.v_NB_N = R_NB * v_B;
   fc.w_AB_B = w_EB_B;  // the air mass turns with the Earth
   env_.atmosphere.calc(fc.geo.h, fc.atmosphere);
-  const Vec3 v_NA_N = env_.wind.calc_wind_N(fc.geo.h);
-  fc.v_NA_N = v_NA_N;
-  fc.v_AB_B = v_B - R_NB.transpose() * v_NA_N;
+  fc.v_AB_B = v_B;
+  if (!env_.wind.is_calm()) {  // fc.v_NA_N stays zero in calm air
+    const Vec3 v_NA_N = env_.wind.calc_wind_N(fc.geo.h);
+    fc.v_NA_N = v_NA_N;
+    fc.v_AB_B -= R_NB.transpose() * v_NA_N;
+  }
   fc.mean_airspeed = fc.v_AB_B.norm();
   if (env_.turbulence) {
     // Shaped with the mean airspeed, never with one that already contains the gust.

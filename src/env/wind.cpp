@@ -45,6 +45,8 @@ void WindParams::validate(const std::string& prefix) const {
 
 WindModel::WindModel(const WindParams& params) : params_(params) {
   params_.validate();
+  const bool sheared = params_.shear == WindShearKind::linear && !params_.gradient_N.isZero(0.0);
+  calm_ = params_.steady_N.isZero(0.0) && !sheared;
   if (params_.shear == WindShearKind::power_law || params_.shear == WindShearKind::logarithmic) {
     inv_reference_height_ = 1.0 / params_.reference_height;
   }

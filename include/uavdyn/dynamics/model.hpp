@@ -28,7 +28,7 @@ enum class FlightConditionDetail {
   /// for a model with no force component, turbulence or gust, which reads nothing else.
   rigid_body,
   dynamics,  ///< what the force models and the equations need
-  full,      ///< also p_NoBo_N, w_NB_B and local_gravity for the logs
+  full,      ///< also p_NoBo_N, v_NB_N, w_NB_B and local_gravity for the logs
 };
 
 /// The turbulence input of one fixed integration step: the white noise, drawn once per step, and

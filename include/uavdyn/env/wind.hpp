@@ -59,12 +59,17 @@ class WindModel {
   /// below the ground (z <= 0, resp. z <= z0); 1 for none; unused (1) for linear.
   double calc_profile_factor(double z) const;
 
+  /// True when the air mass is at rest at every height (zero steady wind, and zero gradient for
+  /// linear shear): calc_wind_N then returns zero for every h.
+  bool is_calm() const { return calm_; }
+
   const WindParams& params() const { return params_; }
 
  private:
   WindParams params_;
   double inv_reference_height_ = 1.0;  // 1 / z_ref (1/m)
   double inv_log_reference_ = 1.0;     // 1 / ln(z_ref / z0) (-)
+  bool calm_ = true;
 };
 
 }  // namespace uavdyn

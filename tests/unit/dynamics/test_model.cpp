@@ -75,6 +75,19 @@ TEST_P(ModelBothEarths, DragOpposesTheAirRelativeVelocity) {
   EXPECT_LT(w.M_B.norm(), 1e-12);
 }
 
+// In calm air the flight condition skips the wind (WindModel::is_calm): the air-relative velocity
+// is the state's v_B to the bit, and the logged wind is zero.
+TEST_P(ModelBothEarths, CalmAirGivesTheGroundVelocityAsAirVelocity) {
+  const Model model = make_model(GetParam());
+  const StateVector x = model.make_state(make_ic());
+  for (FlightConditionDetail detail : {FlightConditionDetail::dynamics, FlightConditionDetail::full}) {
+    const FlightCondition fc = model.calc_flight_condition(0.0, x, detail);
+    EXPECT_EQ(fc.v_AB_B, Vec3(x.segment<3>(StateIndex::kVelocity)));
+    EXPECT_EQ(fc.v_NA_N, Vec3::Zero());
+    EXPECT_EQ(fc.mean_airspeed, fc.v_AB_B.norm());
+  }
+}
+
 TEST_P(ModelBothEarths, DerivativeDoesNotAllocate) {
   const Model model = make_model(GetParam(), Vec3(1.0, 2.0, 0.0));
   const StateVector x = model.make_state(make_ic());

@@ -74,6 +74,44 @@ TEST(Wind, SteadyAndLinearShear) {
   EXPECT_NEAR((linear.calc_wind_N(0.0) - (kSteady - Vec3(0.0, 1.0, 0.0))).norm(), 0.0, kProfileTol);
 }
 
+// is_calm (the flight condition skips the wind when it holds) must agree with calc_wind_N: zero at
+// every height exactly when it says calm.
+TEST(Wind, CalmExactlyWhenTheWindIsZeroAtEveryHeight) {
+  const double heights[] = {-50.0, 0.0, 1.0, 100.0, 3000.0};
+  auto zero_everywhere = [&](const WindModel& m) {
+    for (double h : heights) {
+      if (!m.calc_wind_N(h).isZero(0.0)) {
+        return false;
+      }
+    }
+    return true;
+  };
+  WindParams calm_linear;  // zero steady wind, linear shear with zero gradient
+  calm_linear.shear = WindShearKind::linear;
+  WindParams sheared = calm_linear;  // zero at h_ref only
+  sheared.gradient_N = Vec3(0.0, 0.0, 1e-3);
+  WindParams steady;
+  steady.steady_N = Vec3(0.0, -1e-9, 0.0);
+  WindParams zero_profile = power_law(10.0, 0.2);
+  zero_profile.steady_N = Vec3::Zero();
+  const struct {
+    const char* what;
+    WindParams params;
+    bool calm;
+  } cases[] = {{"default", WindParams{}, true},
+               {"linear, no gradient", calm_linear, true},
+               {"linear shear", sheared, false},
+               {"tiny steady wind", steady, false},
+               {"power law of zero", zero_profile, true},
+               {"power law", power_law(10.0, 0.2), false},
+               {"logarithmic", logarithmic(10.0, 0.5), false}};
+  for (const auto& c : cases) {
+    const WindModel m(c.params);
+    EXPECT_EQ(m.is_calm(), c.calm) << c.what;
+    EXPECT_EQ(zero_everywhere(m), c.calm) << c.what;
+  }
+}
+
 TEST(Wind, PowerLawFollowsTheAnalyticProfile) {
   const WindModel half(power_law(10.0, 0.5));
   expect_wind(half, 10.0, 1.0, "at the reference height");
