@@ -124,16 +124,14 @@ void BM_AerosondeRk4Step(benchmark::State& state) {
   StateVector x = start.state;
   uavdyn::TurbulenceNoise source(1);
   const std::array<double, 6> noise = source.draw(0.01);
-  uavdyn::TurbulenceHold turbulence;
-  const auto f = [&](double tt, const StateVector& xx, StateVector& xd) {
-    model.calc_derivative(tt, xx, u, turbulence, xd);
-  };
+  uavdyn::DerivativeWorkspace dws;
+  const auto f = [&](double tt, const StateVector& xx, StateVector& xd) { model.calc_derivative(tt, xx, u, dws, xd); };
   Rk4Workspace ws;
   double t = 0.0;
   const StateVector x0 = x;
   long n = 0;
   for (auto _ : state) {
-    turbulence.start_step(noise);  // as the simulator starts each step
+    dws.turbulence.start_step(noise);  // as the simulator starts each step
     rk4_step(f, t, x, 0.01, ws);
     normalize_attitude(x);
     benchmark::DoNotOptimize(x.data());

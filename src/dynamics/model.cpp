@@ -81,8 +81,11 @@ FlightCondition Model::calc_flight_condition(double t, const StateVector& x, con
 UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x, const Controls& u,
                                                  FlightConditionDetail detail, FlightCondition& fc, StateVector* xdot,
                                                  TurbulenceHold* hold) const {
-  fc.t = t;
   const bool rigid_body_only = detail == FlightConditionDetail::rigid_body;
+  if (rigid_body_only) {
+    fc = FlightCondition{};  // what the detail leaves out at its defaults (a bare body: cheap)
+  }
+  fc.t = t;
   if (rigid_body_only) {
     if (xdot != nullptr) {
       controls_.calc_state_derivative(x, u, *xdot);
@@ -119,6 +122,9 @@ UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x,
     if (full) {
       fc.v_NB_N = R_XB * v_B;
       fc.local_gravity = fc.gravity.norm();
+    } else {
+      fc.v_NB_N.setZero();
+      fc.local_gravity = 0.0;
     }
   } else {
     fc.gravity = std::get<GravitationModel>(env_.gravity).calc_gravitation_E(p);
@@ -136,6 +142,11 @@ UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x,
       fc.v_NB_N = v_NB_N;
       fc.w_NB_B = w_EB_B - R_NB.transpose() * calc_transport_rate(fc.geo, v_NB_N, env_.earth.ellipsoid);
       fc.local_gravity = fc.gravity.norm();  // gravitation, as the NESC check-cases report it
+    } else {
+      fc.p_NoBo_N.setZero();
+      fc.v_NB_N.setZero();
+      fc.w_NB_B.setZero();
+      fc.local_gravity = 0.0;
     }
   }
   if (rigid_body_only) {
@@ -144,7 +155,9 @@ UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x,
   fc.w_AB_B = w_EB_B;  // the air mass turns with the Earth
   env_.atmosphere.calc(fc.geo.h, fc.atmosphere);
   fc.v_AB_B = v_B;
-  if (!env_.wind.is_calm()) {  // fc.v_NA_N stays zero in calm air
+  if (env_.wind.is_calm()) {
+    fc.v_NA_N.setZero();  // and no rotation of it
+  } else {
     const Vec3 v_NA_N = env_.wind.calc_wind_N(fc.geo.h);
     fc.v_NA_N = v_NA_N;
     fc.v_AB_B -= R_NB.transpose() * v_NA_N;
@@ -166,6 +179,8 @@ UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x,
     }
     fc.v_AB_B -= fc.gust.v_B;
     fc.w_AB_B -= fc.gust.w_B;
+  } else {
+    fc.gust = Gust{};
   }
   // Discrete gusts: functions of their penetration distances, added to the turbulence's gust.
   for (std::size_t i = 0; i < env_.gusts.size(); ++i) {
@@ -193,16 +208,16 @@ Wrench Model::calc_total_wrench(const FlightCondition& fc, const Controls& u, co
 
 void Model::calc_derivative(double t, const StateVector& x, const Controls& u, const std::array<double, 6>& noise,
                             StateVector& xdot) const {
-  TurbulenceHold hold;  // not set: the coefficients of this evaluation's mean airspeed and height
-  hold.noise = noise;
-  calc_derivative(t, x, u, hold, xdot);
+  DerivativeWorkspace ws;  // hold not set: the coefficients of this evaluation's mean airspeed and height
+  ws.turbulence.noise = noise;
+  calc_derivative(t, x, u, ws, xdot);
 }
 
-void Model::calc_derivative(double t, const StateVector& x, const Controls& u, TurbulenceHold& hold,
+void Model::calc_derivative(double t, const StateVector& x, const Controls& u, DerivativeWorkspace& ws,
                             StateVector& xdot) const {
   // The flight condition, with the actuator and turbulence-filter rates written on the way.
-  FlightCondition fc;
-  fill_flight_condition(t, x, u, derivative_detail_, fc, &xdot, &hold);
+  FlightCondition& fc = ws.fc_;
+  fill_flight_condition(t, x, u, derivative_detail_, fc, &xdot, &ws.turbulence);
   const Wrench w = calc_total_wrench(fc, u, x);
   RigidBodyInputs in;
   in.F_Bo_B = w.F_B;

@@ -146,12 +146,10 @@ class RunMonitor {
 SimResult run_rk4(const Model& model, const StateVector& x0, const SimSettings& s, const ControlSchedule& controls,
                   RunMonitor& mon) {
   Controls u = controls ? controls(0.0) : Controls{};
-  TurbulenceHold turbulence;  // noise and filter coefficients, held over each step
+  DerivativeWorkspace dws;  // the turbulence's noise and filter coefficients, held over each step
   TurbulenceNoise noise_source(s.seed);
   const bool turbulent = model.has_turbulence();
-  const auto f = [&](double t, const StateVector& x, StateVector& xdot) {
-    model.calc_derivative(t, x, u, turbulence, xdot);
-  };
+  const auto f = [&](double t, const StateVector& x, StateVector& xdot) { model.calc_derivative(t, x, u, dws, xdot); };
   Rk4Workspace ws;
   double t = 0.0;
   StateVector x = x0;
@@ -170,7 +168,7 @@ SimResult run_rk4(const Model& model, const StateVector& x0, const SimSettings& 
       u = controls(t);
     }
     if (turbulent) {
-      turbulence.start_step(noise_source.draw(h));
+      dws.turbulence.start_step(noise_source.draw(h));
     }
     if (rk4_step(f, t, x, h, ws) != StepStatus::ok) {
       mon.state_is_usable(t_prev + h, ws.x_tmp);

@@ -51,7 +51,7 @@ void Stepper::reset(const StateVector& x0, double t0) {
   t_ = t0;
   steps_ = 0;
   noise_source_ = TurbulenceNoise(settings_.seed);
-  turbulence_ = TurbulenceHold{};
+  workspace_ = DerivativeWorkspace{};
   stopped_ = false;
   reason_ = StopReason::completed;
   message_.clear();
@@ -70,11 +70,11 @@ bool Stepper::step() {
   }
   const Controls& u = u_;
   const auto f = [this, &u](double t, const StateVector& x, StateVector& xdot) {
-    model_.calc_derivative(t, x, u, turbulence_, xdot);
+    model_.calc_derivative(t, x, u, workspace_, xdot);
   };
   const double h = settings_.step;
   if (model_.has_turbulence()) {
-    turbulence_.start_step(noise_source_.draw(h));  // held over the step, as simulate() does
+    workspace_.turbulence.start_step(noise_source_.draw(h));  // held over the step, as simulate() does
   }
   const double t_prev = t_;
   x_prev_ = x_;

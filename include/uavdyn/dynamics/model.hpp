@@ -49,6 +49,25 @@ struct TurbulenceHold {
   }
 };
 
+/// What a fixed-step integration keeps from one derivative evaluation to the next: the turbulence
+/// input held over each step, and the flight condition that every evaluation writes in place, so
+/// that none constructs and default-initializes a new one (those stores were 8 % of an Aerosonde
+/// RK4 step). Every evaluation writes every field of it, so that it may be reused for another
+/// model or after any earlier use. One per integration (not shared between threads).
+class DerivativeWorkspace {
+ public:
+  TurbulenceHold turbulence;  ///< call turbulence.start_step before each step (with turbulence)
+
+  /// The flight condition of the last evaluation (at its stage's t and x, not the step's end), at
+  /// the model's derivative detail (FlightConditionDetail::rigid_body or dynamics; the fields that
+  /// the detail leaves out are at their defaults).
+  const FlightCondition& flight_condition() const { return fc_; }
+
+ private:
+  friend class Model;
+  FlightCondition fc_;
+};
+
 class Model {
  public:
   /// Takes ownership of the components. The extra states follow the 13 rigid-body states: first
@@ -92,10 +111,10 @@ class Model {
   void calc_derivative(double t, const StateVector& x, const Controls& u, StateVector& xdot) const {
     calc_derivative(t, x, u, std::array<double, 6>{}, xdot);
   }
-  /// The same in a fixed-step simulation: the noise and the filters' coefficients of `hold`, set by
-  /// the step's first evaluation when not yet set (TurbulenceHold). Without turbulence it equals
-  /// the noise form.
-  void calc_derivative(double t, const StateVector& x, const Controls& u, TurbulenceHold& hold,
+  /// The same in a fixed-step simulation: the noise and the filters' coefficients of
+  /// ws.turbulence, set by the step's first evaluation when not yet set (TurbulenceHold), and the
+  /// flight condition written in ws. Without turbulence it equals the noise form.
+  void calc_derivative(double t, const StateVector& x, const Controls& u, DerivativeWorkspace& ws,
                        StateVector& xdot) const;
 
   /// True when the environment has continuous turbulence (the simulator then draws noise).
@@ -123,9 +142,10 @@ class Model {
   int state_count_ = StateIndex::kRigidBodyCount;
   int turbulence_offset_ = -1;
   int gust_offset_ = -1;
-  /// calc_flight_condition into fc. With xdot and hold (the derivative evaluation) it also writes
-  /// the actuator and turbulence-filter rates, which share the mixed commands and the filter
-  /// outputs with the deflections and the gust; both null for the flight condition alone.
+  /// calc_flight_condition into fc, writing every field (fc may hold an earlier evaluation's
+  /// values). With xdot and hold (the derivative evaluation) it also writes the actuator and
+  /// turbulence-filter rates, which share the mixed commands and the filter outputs with the
+  /// deflections and the gust; both null for the flight condition alone.
   void fill_flight_condition(double t, const StateVector& x, const Controls& u, FlightConditionDetail detail,
                              FlightCondition& fc, StateVector* xdot, TurbulenceHold* hold) const;
 

@@ -17,8 +17,8 @@
 /// - atmosphere_range: the height left the atmosphere model's valid range.
 /// With continuous turbulence (Model::has_turbulence()), each step draws six white-noise samples
 /// of variance 1/h from a TurbulenceNoise seeded with `seed` and holds them, with the filters'
-/// coefficients of the step's start (TurbulenceHold), over the step, as simulate() does; reset()
-/// restarts the stream, so the same seed and steps give the same gusts.
+/// coefficients of the step's start (TurbulenceHold, in a DerivativeWorkspace), over the step, as
+/// simulate() does; reset() restarts the stream, so the same seed and steps give the same gusts.
 /// There is no end time: the caller decides when to stop. After a stop, step() does nothing until
 /// reset().
 ///
@@ -117,7 +117,7 @@ class Stepper {
   StateVector x_prev_;
   Rk4Workspace ws_;
   TurbulenceNoise noise_source_;
-  TurbulenceHold turbulence_;  // noise and filter coefficients held over the current step (turbulence only)
+  DerivativeWorkspace workspace_;  // the turbulence held over the current step, the derivative's flight condition
   FlightCondition fc_;
   bool stopped_ = false;
   StopReason reason_ = StopReason::completed;

@@ -99,10 +99,11 @@ TEST(TurbulentFlight, AnUnsetHoldGivesTheNoiseFormAndTakesThisEvaluationsCoeffic
   const StateVector x = excited(m, 25.0, 300.0);
   StateVector a(m.state_count()), b(m.state_count());
   m.calc_derivative(0.0, x, Controls{}, noise, a);
-  TurbulenceHold hold;
-  hold.start_step(noise);
-  m.calc_derivative(0.0, x, Controls{}, hold, b);
+  DerivativeWorkspace ws;
+  ws.turbulence.start_step(noise);
+  m.calc_derivative(0.0, x, Controls{}, ws, b);
   EXPECT_EQ(a, b);
+  const TurbulenceHold& hold = ws.turbulence;
   ASSERT_TRUE(hold.set);
   // The held coefficients are the filters' at this state's mean airspeed (no gust in it) and height.
   const TurbulenceModel::Coefficients k = m.environment().turbulence->calc_coefficients(25.0, 300.0);
@@ -116,14 +117,14 @@ TEST(TurbulentFlight, ASetHoldKeepsItsCoefficientsAndChangesOnlyTheFilterRates) 
   const Model m = turbulent_model();
   const TurbulenceModel& turb = *m.environment().turbulence;
   const std::array<double, 6> noise = {0.5, -1.0, 2.0, -0.7, 0.3, 0.1};
-  TurbulenceHold hold;
-  hold.start_step(noise);
+  DerivativeWorkspace ws;
+  ws.turbulence.start_step(noise);
   StateVector xdot(m.state_count());
-  m.calc_derivative(0.0, excited(m, 25.0, 300.0), Controls{}, hold, xdot);  // sets the hold at 25 m/s, 300 m
+  m.calc_derivative(0.0, excited(m, 25.0, 300.0), Controls{}, ws, xdot);  // sets the hold at 25 m/s, 300 m
   // Later in the step: another speed and height.
   const StateVector x = excited(m, 20.0, 150.0);
   StateVector held(m.state_count()), fresh(m.state_count());
-  m.calc_derivative(0.005, x, Controls{}, hold, held);
+  m.calc_derivative(0.005, x, Controls{}, ws, held);
   m.calc_derivative(0.005, x, Controls{}, noise, fresh);
   const int o = m.turbulence_offset();
   const int n = turb.state_count();
