@@ -84,9 +84,6 @@ UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x,
   const bool rigid_body_only = detail == FlightConditionDetail::rigid_body;
   if (rigid_body_only) {
     fc = FlightCondition{};  // what the detail leaves out at its defaults (a bare body: cheap)
-  }
-  fc.t = t;
-  if (rigid_body_only) {
     if (xdot != nullptr) {
       controls_.calc_state_derivative(x, u, *xdot);
     }
@@ -97,6 +94,7 @@ UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x,
       fc.deflections = controls_.calc_deflections(x, u);
     }
   }
+  fc.t = t;
   // The products below read these locals, not the fields just stored (a store read back at
   // another width stalls the pipeline).
   const Vec3 p = x.segment<3>(StateIndex::kPosition);

@@ -51,8 +51,8 @@ struct TurbulenceHold {
 
 /// What a fixed-step integration keeps from one derivative evaluation to the next: the turbulence
 /// input held over each step, and the flight condition that every evaluation writes in place, so
-/// that none constructs and default-initializes a new one (those stores were 8 % of an Aerosonde
-/// RK4 step). Every evaluation writes every field of it, so that it may be reused for another
+/// that none constructs and default-initializes a new one (those stores were about 5 % of an
+/// Aerosonde RK4 step). Every evaluation writes every field of it, so that it may be reused for another
 /// model or after any earlier use. One per integration (not shared between threads).
 class DerivativeWorkspace {
  public:
