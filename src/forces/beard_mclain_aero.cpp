@@ -178,7 +178,7 @@ Wrench BeardMcLainAero::calc_wrench(const FlightCondition& fc, const Controls& u
   const AeroCoefficients k = calc_coefficients(fc);
   Wrench w =
       calc_stability_axes_wrench(k, fc.qbar * geo_.area, geo_.span, geo_.chord, fc.air.cos_alpha, fc.air.sin_alpha);
-  shift_to_cg_in_place(w, p_.p_BoP_B);
+  shift_to_cg(w, p_.p_BoP_B);
   return w;
 }
 

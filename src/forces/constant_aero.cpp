@@ -48,7 +48,9 @@ Wrench ConstantAero::calc_wrench(const FlightCondition& fc, const Controls& u, c
   const Vec3 M_P(qS * b * (p_.Cl + p_.Clp * ph + p_.Clr * rh),  //
                  qS * c * (p_.Cm + p_.Cmq * qh),                 //
                  qS * b * (p_.Cn + p_.Cnp * ph + p_.Cnr * rh));
-  return shift_to_cg({F_B, M_P}, p_.p_BoP_B);
+  Wrench wrench{F_B, M_P};
+  shift_to_cg(wrench, p_.p_BoP_B);
+  return wrench;
 }
 
 }  // namespace uavdyn

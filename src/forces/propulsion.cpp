@@ -24,7 +24,7 @@ constexpr double kFourPiSquared = 4.0 * kPi * kPi;
 /// Airframe wrench of a propulsion unit about Bo: F = T a, M_P = -spin Q_motor a + M_gyro.
 Wrench make_wrench(const PropulsionMount& m, double thrust, double motor_torque, const Vec3& M_gyro_B) {
   Wrench w{thrust * m.axis_B, -static_cast<double>(m.spin) * motor_torque * m.axis_B + M_gyro_B};
-  shift_to_cg_in_place(w, m.p_BoP_B);
+  shift_to_cg(w, m.p_BoP_B);
   return w;
 }
 

@@ -193,7 +193,8 @@ Wrench TableAero::calc_wrench(const FlightCondition& fc, const Controls& u, cons
     F_P_B.F_B = calc_R_WB(a.cos_alpha, a.sin_alpha, a.cos_beta, a.sin_beta).transpose() * F_W;
     F_P_B.M_B = Vec3(qS * geo_.span * k.Cl, qS * geo_.chord * k.Cm, qS * geo_.span * k.Cn);
   }
-  return shift_to_cg(F_P_B, p_BoP_B_);
+  shift_to_cg(F_P_B, p_BoP_B_);  // now about Bo
+  return F_P_B;
 }
 
 }  // namespace uavdyn

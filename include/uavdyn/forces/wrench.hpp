@@ -18,16 +18,12 @@ struct Wrench {
   }
 };
 
-/// Moves a wrench computed about a point P to Bo: M_Bo = M_P + p_BoP_B x F (F unchanged).
-/// @param F_P_B force and moment about P, in B
+/// Moves a wrench computed about a point P to Bo, in place: M_Bo = M_P + p_BoP_B x F (F
+/// unchanged). P at Bo (an exact zero offset) leaves w as it is, so a force model returns its
+/// wrench as computed, not re-read for a zero cross product.
+/// @param w force and moment about P, in B; on return about Bo
 /// @param p_BoP_B position of P from Bo, in B (m)
-inline Wrench shift_to_cg(const Wrench& F_P_B, const Vec3& p_BoP_B) {
-  return {F_P_B.F_B, F_P_B.M_B + p_BoP_B.cross(F_P_B.F_B)};
-}
-
-/// The same in place: w about P becomes w about Bo. P at Bo (an exact zero offset) leaves w as it
-/// is, so a force model returns its wrench as computed, not re-read for a zero cross product.
-inline void shift_to_cg_in_place(Wrench& w, const Vec3& p_BoP_B) {
+inline void shift_to_cg(Wrench& w, const Vec3& p_BoP_B) {
   if (!(p_BoP_B.array() == 0.0).all()) {
     w.M_B += p_BoP_B.cross(w.F_B);
   }

@@ -74,8 +74,8 @@ using ControlSchedule = std::function<Controls(double t)>;
 /// length h draws six white-noise samples of variance 1/h from a generator seeded with
 /// settings.seed and holds them, with the filters' coefficients of the step's start
 /// (TurbulenceHold, in a DerivativeWorkspace), over the step; turbulence needs the fixed-step
-/// RK4 (ConfigError with DP45, whose variable steps would change the noise's intensity). Never throws for a
-/// numerical outcome: the result says how the run ended.
+/// RK4 (ConfigError with DP45, whose variable steps would change the noise's intensity). Never
+/// throws for a numerical outcome: the result says how the run ended.
 SimResult simulate(const Model& model, const StateVector& x0, const SimSettings& settings,
                    const ControlSchedule& controls, const SampleSink& sink, const ProgressSink& progress = {});
 

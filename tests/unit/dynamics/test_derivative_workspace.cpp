@@ -92,6 +92,13 @@ std::vector<double> numbers(const FlightCondition& fc) {
   return v;
 }
 
+// numbers() must list every field, or a field the fill forgets would go unnoticed: each 8 bytes of
+// FlightCondition is one of its numbers (the atmosphere's out_of_range flag fills a padded slot),
+// so a field added to the struct but not to numbers() fails this.
+TEST(DerivativeWorkspace, TheComparisonCoversEveryField) {
+  EXPECT_EQ(numbers(FlightCondition{}).size() * sizeof(double), sizeof(FlightCondition));
+}
+
 TEST(DerivativeWorkspace, ReusedForAnyModelGivesTheFreshEvaluation) {
   const std::vector<std::pair<std::string, Variant>> variants = {
       {"wind, turbulence and a gust", {EarthKind::flat, true, true, true, true}},
