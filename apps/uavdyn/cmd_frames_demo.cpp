@@ -4,7 +4,6 @@
 #include <fmt/core.h>
 
 #include <cmath>
-#include <fstream>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -15,9 +14,11 @@
 #include "commands.hpp"
 #include "line_reader.hpp"
 #include "uavdyn/core/error.hpp"
+#include "uavdyn/core/printable.hpp"
 #include "uavdyn/frames/geodetic.hpp"
 #include "uavdyn/frames/ned.hpp"
 #include "uavdyn/frames/wind_triangle.hpp"
+#include "uavdyn/io/input_file.hpp"
 #include "uavdyn/math/euler.hpp"
 #include "uavdyn/math/types.hpp"
 
@@ -52,11 +53,11 @@ struct Scenario {
 };
 
 // Parses the numbers of fields[first..first+2]; throws ConfigError naming the source and line.
-Triple parse_numbers(const std::vector<std::string_view>& fields, std::size_t first,
-                     const std::string& where, const ColumnNames& names) {
+Triple parse_numbers(const std::vector<std::string_view>& fields, std::size_t first, const std::string& where,
+                     const ColumnNames& names) {
   if (fields.size() != first + 3) {
-    throw ConfigError(fmt::format("{}: {} needs 3 numbers ({} {} {}), got {}", where, fields[0],
-                                  names[0], names[1], names[2], fields.size() - first));
+    throw ConfigError(fmt::format("{}: {} needs 3 numbers ({} {} {}), got {}", where, fields[0], names[0], names[1],
+                                  names[2], fields.size() - first));
   }
   Triple v{};
   for (std::size_t i = 0; i < 3; ++i) {
@@ -67,8 +68,7 @@ Triple parse_numbers(const std::vector<std::string_view>& fields, std::size_t fi
   return v;
 }
 
-Geodetic parse_geodetic(const std::vector<std::string_view>& fields, std::size_t first,
-                        const std::string& where) {
+Geodetic parse_geodetic(const std::vector<std::string_view>& fields, std::size_t first, const std::string& where) {
   const Triple deg = parse_numbers(fields, first, where, {"lat_deg", "lon_deg", "h_m"});
   if (auto reason = check_geodetic_deg(deg[0], deg[1], deg[2])) {
     throw ConfigError(fmt::format("{}: {}: {}", where, fields[0], *reason));
@@ -108,17 +108,15 @@ Scenario parse_scenario(std::istream& in, const std::string& source) {
     } else if (key == "attitude_deg") {
       const Triple d = parse_numbers(fields, 1, where, {"roll", "pitch", "yaw"});
       if (!(std::abs(d[1]) <= 90.0 && std::abs(d[0]) <= 360.0 && std::abs(d[2]) <= 360.0)) {
-        throw ConfigError(
-            fmt::format("{}: attitude_deg = {} {} {}: need |pitch| <= 90, |roll| and |yaw| <= 360",
-                        where, d[0], d[1], d[2]));
+        throw ConfigError(fmt::format("{}: attitude_deg = {} {} {}: need |pitch| <= 90, |roll| and |yaw| <= 360", where,
+                                      d[0], d[1], d[2]));
       }
-      set_once(s.euler, EulerAngles{d[0] * kRadPerDeg, d[1] * kRadPerDeg, d[2] * kRadPerDeg}, key,
-               where);
+      set_once(s.euler, EulerAngles{d[0] * kRadPerDeg, d[1] * kRadPerDeg, d[2] * kRadPerDeg}, key, where);
     } else {
-      throw ConfigError(fmt::format(
-          "{}: unknown key '{}' (known: origin, waypoint, ground_velocity_mps, wind_mps, "
-          "attitude_deg)",
-          where, key));
+      throw ConfigError(
+          fmt::format("{}: unknown key {} (known: origin, waypoint, ground_velocity_mps, wind_mps, "
+                      "attitude_deg)",
+                      where, quote(key)));
     }
   }
   if (in.bad()) {
@@ -137,29 +135,25 @@ Scenario parse_scenario(std::istream& in, const std::string& source) {
   return s;
 }
 
-std::string fmt_vec(const Vec3& v) {
-  return fmt::format("({:.3f}, {:.3f}, {:.3f})", v.x(), v.y(), v.z());
-}
+std::string fmt_vec(const Vec3& v) { return fmt::format("({:.3f}, {:.3f}, {:.3f})", v.x(), v.y(), v.z()); }
 
 double deg(double rad) { return rad * kDegPerRad; }
 
 void print_report(const Scenario& s, const std::string& source) {
   const LocalNed ned(*s.origin);
-  fmt::print("uavdyn frames-demo: {}\n\n", source);
-  fmt::print("origin No: lat {} deg, lon {} deg, h {} m (WGS-84)\n", deg(s.origin->lat),
-             deg(s.origin->lon), s.origin->h);
+  fmt::print("uavdyn frames-demo: {}\n\n", printable(source, 256));
+  fmt::print("origin No: lat {} deg, lon {} deg, h {} m (WGS-84)\n", deg(s.origin->lat), deg(s.origin->lon),
+             s.origin->h);
   fmt::print("  p_EoNo_E = {} m\n\n", fmt_vec(ned.p_EoNo_E()));
 
-  fmt::print(
-      "waypoints: position p_EoP_E in ECEF and p_NoP_N in NED (m); round trip: distance (m)\n");
-  fmt::print(
-      "from p_EoP_E to the point rebuilt from the geodetic position recovered from ECEF / NED\n");
+  fmt::print("waypoints: position p_EoP_E in ECEF and p_NoP_N in NED (m); round trip: distance (m)\n");
+  fmt::print("from p_EoP_E to the point rebuilt from the geodetic position recovered from ECEF / NED\n");
   for (const Waypoint& wp : s.waypoints) {
     const Vec3 p_EoP_E = calc_p_EoP_E(wp.geo);
     const Vec3 p_NoP_N = ned.calc_p_NoP_N(wp.geo);
     const double rt_ecef = (calc_p_EoP_E(calc_geodetic(p_EoP_E)) - p_EoP_E).norm();
     const double rt_ned = (calc_p_EoP_E(ned.calc_geodetic(p_NoP_N)) - p_EoP_E).norm();
-    fmt::print("  {}: lat {} deg, lon {} deg, h {} m\n", wp.name, deg(wp.geo.lat), deg(wp.geo.lon),
+    fmt::print("  {}: lat {} deg, lon {} deg, h {} m\n", printable(wp.name), deg(wp.geo.lat), deg(wp.geo.lon),
                wp.geo.h);
     fmt::print("    p_EoP_E = {} m\n", fmt_vec(p_EoP_E));
     fmt::print("    p_NoP_N = {} m, horizontal distance {:.3f} m\n", fmt_vec(p_NoP_N),
@@ -170,19 +164,16 @@ void print_report(const Scenario& s, const std::string& source) {
   const EulerAngles& e = *s.euler;
   const WindTriangle wt = calc_wind_triangle(*s.v_NB_N, *s.v_NA_N, calc_R_NB_from_euler(e));
   fmt::print("\nwind triangle: v_AB = v_NB - v_NA in N, then rotated into B\n");
-  fmt::print("  ground velocity v_NB_N = {} m/s, ground speed {:.3f} m/s\n", fmt_vec(*s.v_NB_N),
-             wt.ground_speed);
+  fmt::print("  ground velocity v_NB_N = {} m/s, ground speed {:.3f} m/s\n", fmt_vec(*s.v_NB_N), wt.ground_speed);
   fmt::print("  wind v_NA_N = {} m/s, speed {:.3f} m/s\n", fmt_vec(*s.v_NA_N), s.v_NA_N->norm());
-  fmt::print("  attitude: roll {:.3f} deg, pitch {:.3f} deg, yaw {:.3f} deg\n", deg(e.roll),
-             deg(e.pitch), deg(e.yaw));
+  fmt::print("  attitude: roll {:.3f} deg, pitch {:.3f} deg, yaw {:.3f} deg\n", deg(e.roll), deg(e.pitch), deg(e.yaw));
   fmt::print("  air-relative velocity v_AB_B = (u_r, v_r, w_r) = {} m/s\n", fmt_vec(wt.v_AB_B));
   fmt::print("  airspeed V_a = {:.3f} m/s\n", wt.airspeed);
-  fmt::print("  angle of attack alpha = {:.3f} deg, sideslip beta = {:.3f} deg\n", deg(wt.alpha),
-             deg(wt.beta));
-  fmt::print("  course chi = {:.3f} deg, heading psi = {:.3f} deg, crab chi - psi = {:.3f} deg\n",
-             deg(wt.course), deg(wt.heading), deg(wt.crab));
-  fmt::print("  flight-path angle gamma = {:.3f} deg (ground), gamma_a = {:.3f} deg (air mass)\n",
-             deg(wt.gamma), deg(wt.gamma_a));
+  fmt::print("  angle of attack alpha = {:.3f} deg, sideslip beta = {:.3f} deg\n", deg(wt.alpha), deg(wt.beta));
+  fmt::print("  course chi = {:.3f} deg, heading psi = {:.3f} deg, crab chi - psi = {:.3f} deg\n", deg(wt.course),
+             deg(wt.heading), deg(wt.crab));
+  fmt::print("  flight-path angle gamma = {:.3f} deg (ground), gamma_a = {:.3f} deg (air mass)\n", deg(wt.gamma),
+             deg(wt.gamma_a));
 }
 
 int run_frames_demo(const std::string& file) {
@@ -193,12 +184,11 @@ int run_frames_demo(const std::string& file) {
     std::istringstream in{std::string(kBuiltinScenario)};
     s = parse_scenario(in, "built-in scenario");
   } else {
+    // Checked as an argument already (input_file_check); read_input_file repeats the checks, for a
+    // file that changed since, and never reads more than the input-file limit.
     source = file;
-    std::ifstream in(file);
-    if (!in) {
-      throw ConfigError(fmt::format("cannot open scenario file '{}'", file));
-    }
-    s = parse_scenario(in, file);
+    std::istringstream in{read_input_file(file)};
+    s = parse_scenario(in, printable(file, 256));
   }
   print_report(s, source);
   return 0;
@@ -208,13 +198,14 @@ int run_frames_demo(const std::string& file) {
 
 void register_frames_demo_command(CLI::App& app) {
   auto file = std::make_shared<std::string>();
-  CLI::App* sub = app.add_subcommand(
-      "frames-demo",
-      "report on a small scenario: ECEF and NED (m) of waypoints given as lat, lon (deg) and h "
-      "(m), their round-trip error (m), and the wind triangle (speeds m/s, angles deg)");
+  CLI::App* sub =
+      app.add_subcommand("frames-demo",
+                         "report on a small scenario: ECEF and NED (m) of waypoints given as lat, lon (deg) and h "
+                         "(m), their round-trip error (m), and the wind triangle (speeds m/s, angles deg)");
   sub->add_option("file", *file,
                   "scenario file (format: examples/frames/demo.txt); without it the same values, "
-                  "built in");
+                  "built in")
+      ->check(input_file_check());
   sub->footer(
       "Scenario keys: origin LAT_DEG LON_DEG H_M; waypoint NAME LAT_DEG LON_DEG H_M (one or "
       "more);\n"
@@ -225,7 +216,8 @@ void register_frames_demo_command(CLI::App& app) {
       "Report: angles in deg, lengths in m, speeds in m/s; alpha = atan2(w_r, u_r),\n"
       "  beta = asin(v_r / V_a), course chi = atan2(v_E, v_N), crab = chi - psi "
       "(docs/notation.md).\n"
-      "Exit status: 0 ok, 1 when the scenario file cannot be read or has a bad line.");
+      "Exit status: 0 ok, 1 when the scenario file cannot be read or has a bad line, 2 when FILE\n"
+      "  is missing or not a regular file (a directory, a device, a FIFO), a usage error.");
   set_action(sub, [file] { return run_frames_demo(*file); });
 }
 

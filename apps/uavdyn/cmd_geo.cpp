@@ -3,7 +3,6 @@
 #include <fmt/core.h>
 
 #include <cmath>
-#include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
@@ -11,6 +10,7 @@
 
 #include "commands.hpp"
 #include "line_reader.hpp"
+#include "standard_input.hpp"
 #include "uavdyn/frames/geodetic.hpp"
 #include "uavdyn/frames/ned.hpp"
 #include "uavdyn/math/types.hpp"
@@ -36,12 +36,17 @@ const std::string kFilterFooter = fmt::format(
     "  one space, each in the shortest decimal form that reads back to the same double\n"
     "  (round-trip exact); lat_deg in [-90, 90], lon_deg in (-180, 180].\n"
     "Errors: a bad line writes 'error: line N: REASON' to standard error and the command\n"
-    "  goes on with the next line.\n"
+    "  goes on with the next line; a line longer than {} bytes is one such bad line (it\n"
+    "  is skipped to its newline, not stored). Input quoted in a message shows bytes\n"
+    "  outside printable ASCII as \\xNN. Input with no newline in its first {} MiB\n"
+    "  (e.g. /dev/zero) is not lines: the command stops there, with exit status 1; so it\n"
+    "  does when standard input is a directory or cannot be read.\n"
     "Exit status: 0 when every line converted (empty input too), 1 when any line failed,\n"
     "  2 on a usage error (a missing or bad option).\n"
     "Ellipsoid: WGS-84 (a = 6378137 m, 1/f = 298.257223563); x_m y_m z_m are ECEF\n"
     "  (frame E): x to lat 0 lon 0, z to the north pole.",
-    kMinLat_deg, kMaxLat_deg, kMinLon_deg, kMaxLon_deg, kMinHeight_m, kMaxHeight_m, kHeightSlack_m);
+    kMinLat_deg, kMaxLat_deg, kMinLon_deg, kMaxLon_deg, kMinHeight_m, kMaxHeight_m, kHeightSlack_m, kMaxLineBytes,
+    kMaxSkipBytes >> 20);
 
 const std::string kNedFooter =
     "NED (frame N): north_m east_m down_m of the point from the origin No, in the plane\n"
@@ -50,13 +55,9 @@ const std::string kNedFooter =
     "--origin: geodetic position of No, lat_deg lon_deg h_m in the ranges above; a bad\n"
     "  origin is a usage error (exit 2).";
 
-Geodetic to_geodetic(const Triple& deg) {
-  return Geodetic{deg[0] * kRadPerDeg, deg[1] * kRadPerDeg, deg[2]};
-}
+Geodetic to_geodetic(const Triple& deg) { return Geodetic{deg[0] * kRadPerDeg, deg[1] * kRadPerDeg, deg[2]}; }
 
-Triple to_triple_deg(const Geodetic& geo) {
-  return {geo.lat * kDegPerRad, geo.lon * kDegPerRad, geo.h};
-}
+Triple to_triple_deg(const Geodetic& geo) { return {geo.lat * kDegPerRad, geo.lon * kDegPerRad, geo.h}; }
 
 Triple to_triple(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -71,43 +72,43 @@ std::optional<std::string> check_result(const Triple& geo_deg) {
 }
 
 int run_geo2ecef() {
-  return run_triple_filter(std::cin, stdout, stderr, kGeoColumns,
-                           [](const Triple& in, Triple& out) -> std::optional<std::string> {
-                             if (auto reason = check_geodetic_deg(in[0], in[1], in[2])) {
-                               return reason;
-                             }
-                             out = to_triple(calc_p_EoP_E(to_geodetic(in)));
-                             return std::nullopt;
-                           });
+  return run_triple_filter_on_standard_input(kGeoColumns,
+                                             [](const Triple& in, Triple& out) -> std::optional<std::string> {
+                                               if (auto reason = check_geodetic_deg(in[0], in[1], in[2])) {
+                                                 return reason;
+                                               }
+                                               out = to_triple(calc_p_EoP_E(to_geodetic(in)));
+                                               return std::nullopt;
+                                             });
 }
 
 int run_ecef2geo() {
-  return run_triple_filter(std::cin, stdout, stderr, kEcefColumns,
-                           [](const Triple& in, Triple& out) -> std::optional<std::string> {
-                             out = to_triple_deg(calc_geodetic(Vec3(in[0], in[1], in[2])));
-                             return check_result(out);
-                           });
+  return run_triple_filter_on_standard_input(kEcefColumns,
+                                             [](const Triple& in, Triple& out) -> std::optional<std::string> {
+                                               out = to_triple_deg(calc_geodetic(Vec3(in[0], in[1], in[2])));
+                                               return check_result(out);
+                                             });
 }
 
 int run_geo2ned(const Geodetic& origin) {
   const LocalNed ned(origin);
-  return run_triple_filter(std::cin, stdout, stderr, kGeoColumns,
-                           [&ned](const Triple& in, Triple& out) -> std::optional<std::string> {
-                             if (auto reason = check_geodetic_deg(in[0], in[1], in[2])) {
-                               return reason;
-                             }
-                             out = to_triple(ned.calc_p_NoP_N(to_geodetic(in)));
-                             return std::nullopt;
-                           });
+  return run_triple_filter_on_standard_input(kGeoColumns,
+                                             [&ned](const Triple& in, Triple& out) -> std::optional<std::string> {
+                                               if (auto reason = check_geodetic_deg(in[0], in[1], in[2])) {
+                                                 return reason;
+                                               }
+                                               out = to_triple(ned.calc_p_NoP_N(to_geodetic(in)));
+                                               return std::nullopt;
+                                             });
 }
 
 int run_ned2geo(const Geodetic& origin) {
   const LocalNed ned(origin);
-  return run_triple_filter(std::cin, stdout, stderr, kNedColumns,
-                           [&ned](const Triple& in, Triple& out) -> std::optional<std::string> {
-                             out = to_triple_deg(ned.calc_geodetic(Vec3(in[0], in[1], in[2])));
-                             return check_result(out);
-                           });
+  return run_triple_filter_on_standard_input(kNedColumns,
+                                             [&ned](const Triple& in, Triple& out) -> std::optional<std::string> {
+                                               out = to_triple_deg(ned.calc_geodetic(Vec3(in[0], in[1], in[2])));
+                                               return check_result(out);
+                                             });
 }
 
 // Adds the required --origin LAT_DEG LON_DEG H_M option; it is checked while parsing, so that a
@@ -131,34 +132,34 @@ void add_origin_option(CLI::App* sub, const std::shared_ptr<Geodetic>& origin) {
 }  // namespace
 
 void register_geo_commands(CLI::App& app) {
-  CLI::App* geo2ecef = app.add_subcommand(
-      "geo2ecef",
-      "geodetic to ECEF, WGS-84: reads lines 'lat_deg lon_deg h_m' (deg, deg, m), writes "
-      "'x_m y_m z_m' (m)");
+  CLI::App* geo2ecef =
+      app.add_subcommand("geo2ecef",
+                         "geodetic to ECEF, WGS-84: reads lines 'lat_deg lon_deg h_m' (deg, deg, m), writes "
+                         "'x_m y_m z_m' (m)");
   geo2ecef->footer(kFilterFooter);
   set_action(geo2ecef, [] { return run_geo2ecef(); });
 
-  CLI::App* ecef2geo = app.add_subcommand(
-      "ecef2geo",
-      "ECEF to geodetic, WGS-84: reads lines 'x_m y_m z_m' (m), writes 'lat_deg lon_deg h_m' "
-      "(deg, deg, m)");
+  CLI::App* ecef2geo =
+      app.add_subcommand("ecef2geo",
+                         "ECEF to geodetic, WGS-84: reads lines 'x_m y_m z_m' (m), writes 'lat_deg lon_deg h_m' "
+                         "(deg, deg, m)");
   ecef2geo->footer(kFilterFooter);
   set_action(ecef2geo, [] { return run_ecef2geo(); });
 
   auto geo2ned_origin = std::make_shared<Geodetic>();
-  CLI::App* geo2ned = app.add_subcommand(
-      "geo2ned",
-      "geodetic to local NED at --origin: reads lines 'lat_deg lon_deg h_m' (deg, deg, m), writes "
-      "'north_m east_m down_m' (m)");
+  CLI::App* geo2ned =
+      app.add_subcommand("geo2ned",
+                         "geodetic to local NED at --origin: reads lines 'lat_deg lon_deg h_m' (deg, deg, m), writes "
+                         "'north_m east_m down_m' (m)");
   add_origin_option(geo2ned, geo2ned_origin);
   geo2ned->footer(kFilterFooter + "\n" + kNedFooter);
   set_action(geo2ned, [geo2ned_origin] { return run_geo2ned(*geo2ned_origin); });
 
   auto ned2geo_origin = std::make_shared<Geodetic>();
-  CLI::App* ned2geo = app.add_subcommand(
-      "ned2geo",
-      "local NED at --origin to geodetic: reads lines 'north_m east_m down_m' (m), writes "
-      "'lat_deg lon_deg h_m' (deg, deg, m)");
+  CLI::App* ned2geo =
+      app.add_subcommand("ned2geo",
+                         "local NED at --origin to geodetic: reads lines 'north_m east_m down_m' (m), writes "
+                         "'lat_deg lon_deg h_m' (deg, deg, m)");
   add_origin_option(ned2geo, ned2geo_origin);
   ned2geo->footer(kFilterFooter + "\n" + kNedFooter);
   set_action(ned2geo, [ned2geo_origin] { return run_ned2geo(*ned2geo_origin); });

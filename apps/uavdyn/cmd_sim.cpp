@@ -1,10 +1,13 @@
 // uavdyn sim SCENARIO.yaml -o out.csv: flies a scenario and writes its log.
 #include <algorithm>
+#include <atomic>
+#include <csignal>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fmt/format.h>
 #include <memory>
+#include <signal.h>
 #include <vector>
 
 #include "commands.hpp"
@@ -19,6 +22,39 @@
 namespace uavdyn::cli {
 
 namespace {
+
+/// Set by SIGINT and SIGTERM during a run: the simulator stops at the next step and the log is
+/// kept as <file>.partial with the status "interrupted" (a lock-free atomic is async-signal-safe).
+std::atomic<bool> g_stop_request{false};
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void on_stop_signal(int signo) {
+  g_signal = signo;
+  g_stop_request.store(true, std::memory_order_relaxed);
+}
+
+/// Installs on_stop_signal for SIGINT and SIGTERM for the lifetime of the object, then restores the
+/// previous handlers.
+class StopSignals {
+ public:
+  StopSignals() {
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
 
 struct SimOptions {
   std::string scenario;
@@ -73,7 +109,7 @@ int run_sim(const SimOptions& opt) {
   const std::vector<std::string> columns = log_column_names(model, log_options);
   std::unique_ptr<CsvLogWriter> writer;
   if (!opt.no_output) {
-    writer = std::make_unique<CsvLogWriter>(out_path, columns);
+    writer = std::make_unique<CsvLogWriter>(out_path, columns, scenario.input_files);
   }
   std::vector<double> row(columns.size());
   FlightSummary summary;
@@ -98,10 +134,23 @@ int run_sim(const SimOptions& opt) {
     std::fprintf(stderr, "started from the trim: %s\n", start.trim->message.c_str());
   }
   const ControlTimeline controls(start.controls);
-  const SimResult result = simulate(model, start.state, scenario.simulation, controls, sink, progress);
+  const StopSignals signals;
+  const SimResult result =
+      simulate(model, start.state, scenario.simulation, controls, sink, progress, &g_stop_request);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (progress_shown && !opt.quiet) {
     std::fputs("\n", stderr);
+  }
+  if (result.reason == StopReason::interrupted) {
+    const int signo = g_signal;
+    const std::string by = signo == SIGINT ? "SIGINT" : signo == SIGTERM ? "SIGTERM" : "a signal";
+    const std::string message = result.message + " by " + by;
+    std::fprintf(stderr, "error: %s", message.c_str());
+    if (writer) {
+      std::fprintf(stderr, "; the log so far is in %s", writer->keep_partial("interrupted", message).c_str());
+    }
+    std::fputs("\n", stderr);
+    return 128 + (signo > 0 ? signo : SIGINT);  // the shell's convention for a run ended by a signal
   }
   if (writer) {
     writer->finish(to_string(result.reason), result.message);
@@ -130,7 +179,7 @@ void register_sim_command(CLI::App& app) {
       "time (output.rate_hz), columns named with their units (time_s, lat_deg, ..., qbar_pa), and a "
       "last line '# status: REASON: MESSAGE'. Exit status 0 when the run completed or reached the "
       "ground, 1 when it stopped on a non-finite state, an integrator failure or the atmosphere's range.");
-  sub->add_option("scenario", opt->scenario, "scenario file (YAML)")->required()->check(CLI::ExistingFile);
+  sub->add_option("scenario", opt->scenario, "scenario file (YAML)")->required()->check(input_file_check());
   sub->add_option("-o,--output", opt->output, "CSV log to write (default: output.file of the scenario)");
   sub->add_flag("--no-output", opt->no_output, "fly without writing a log (for timing)");
   sub->add_flag("-q,--quiet", opt->quiet, "print nothing but errors");

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <istream>
@@ -11,12 +12,46 @@ namespace uavdyn::cli {
 
 namespace {
 constexpr std::string_view kBlanks = " \t\r\n\v\f";
-constexpr std::size_t kMaxQuoted = 40;
+constexpr std::size_t kMaxQuoted = 80;
+// Bytes read per call of istream::getline: the line is assembled from such chunks.
+constexpr std::size_t kChunkBytes = 4096;
 
 bool height_in_range(double h_m) {
   return h_m >= kMinHeight_m - kHeightSlack_m && h_m <= kMaxHeight_m + kHeightSlack_m;
 }
 }  // namespace
+
+LineRead read_line(std::istream& in, std::string& line, std::size_t max_line_bytes, std::size_t max_skip_bytes) {
+  line.clear();
+  char chunk[kChunkBytes];
+  std::size_t total = 0;  // bytes of this line read so far, kept or not
+  for (;;) {
+    // getline stores up to kChunkBytes - 1 bytes; it sets failbit when the chunk fills before the
+    // newline (or when nothing at all was read at the end of input), eofbit at the end of input.
+    in.getline(chunk, static_cast<std::streamsize>(sizeof chunk));
+    auto n = static_cast<std::size_t>(in.gcount());
+    const bool at_end = in.eof() || in.bad();
+    const bool chunk_full = !at_end && in.fail();
+    if (!at_end && !chunk_full && n > 0) {
+      --n;  // the newline, counted by gcount but not stored
+    }
+    if (line.size() < max_line_bytes) {
+      line.append(chunk, std::min(n, max_line_bytes - line.size()));
+    }
+    total += n;
+    if (chunk_full) {
+      in.clear(in.rdstate() & ~std::ios::failbit);
+      if (total > max_skip_bytes) {
+        return LineRead::no_end;
+      }
+      continue;
+    }
+    if (at_end && total == 0 && n == 0) {
+      return LineRead::end;
+    }
+    return total > max_line_bytes ? LineRead::too_long : LineRead::line;
+  }
+}
 
 bool is_blank_or_comment(std::string_view line) {
   const std::size_t first = line.find_first_not_of(kBlanks);
@@ -37,17 +72,19 @@ std::vector<std::string_view> split_fields(std::string_view line) {
 
 std::string quote(std::string_view text) {
   std::string q = "'";
-  const bool cut = text.size() > kMaxQuoted;
-  for (const char c : text.substr(0, kMaxQuoted)) {
+  for (const char c : text) {
     const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u >= 0x7f || c == '\'' || c == '\\') {
+    const bool escape = u < 0x20 || u >= 0x7f || c == '\'' || c == '\\';
+    if (q.size() - 1 + (escape ? 4 : 1) > kMaxQuoted) {
+      return q + "'...";
+    }
+    if (escape) {
       q += fmt::format("\\x{:02x}", u);
     } else {
       q += c;
     }
   }
-  q += cut ? "'..." : "'";
-  return q;
+  return q + "'";
 }
 
 std::optional<std::string> parse_finite(std::string_view field, double& value) {
@@ -72,16 +109,15 @@ std::optional<std::string> parse_finite(std::string_view field, double& value) {
   return std::nullopt;
 }
 
-std::optional<std::string> parse_triple(std::string_view line, const ColumnNames& names,
-                                        Triple& values) {
+std::optional<std::string> parse_triple(std::string_view line, const ColumnNames& names, Triple& values) {
   const std::vector<std::string_view> fields = split_fields(line);
   if (fields.size() < values.size()) {
-    return fmt::format("too few fields (got {}, need {}: {} {} {})", fields.size(), values.size(),
-                       names[0], names[1], names[2]);
+    return fmt::format("too few fields (got {}, need {}: {} {} {})", fields.size(), values.size(), names[0], names[1],
+                       names[2]);
   }
   if (fields.size() > values.size()) {
-    return fmt::format("too many fields (got {}, need {}: {} {} {})", fields.size(), values.size(),
-                       names[0], names[1], names[2]);
+    return fmt::format("too many fields (got {}, need {}: {} {} {})", fields.size(), values.size(), names[0], names[1],
+                       names[2]);
   }
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (auto reason = parse_finite(fields[i], values[i])) {
@@ -109,9 +145,8 @@ std::optional<std::string> check_geodetic_deg(double lat_deg, double lon_deg, do
 
 std::optional<std::string> check_result_height(double h_m) {
   if (!height_in_range(h_m)) {
-    return fmt::format(
-        "height of the result {} out of [{}, {}] m, where the conversion is accurate", h_m,
-        kMinHeight_m, kMaxHeight_m);
+    return fmt::format("height of the result {} out of [{}, {}] m, where the conversion is accurate", h_m, kMinHeight_m,
+                       kMaxHeight_m);
   }
   return std::nullopt;
 }
@@ -125,7 +160,25 @@ int run_triple_filter(std::istream& in, std::FILE* out, std::FILE* err, const Co
   std::string line;
   Triple values{};
   Triple result{};
-  for (long line_no = 1; std::getline(in, line); ++line_no) {
+  for (long line_no = 1;; ++line_no) {
+    const LineRead read = read_line(in, line);
+    if (read == LineRead::end) {
+      break;
+    }
+    if (read == LineRead::no_end) {
+      fmt::print(err,
+                 "error: line {}: no end of line in the first {} bytes (starts {}): standard input "
+                 "is not lines of text; stopped reading\n",
+                 line_no, kMaxSkipBytes, quote(line));
+      status = 1;
+      break;
+    }
+    if (read == LineRead::too_long) {
+      fmt::print(err, "error: line {}: line too long (more than {} bytes; starts {}): skipped\n", line_no,
+                 kMaxLineBytes, quote(line));
+      status = 1;
+      continue;
+    }
     if (is_blank_or_comment(line)) {
       continue;
     }

@@ -12,29 +12,29 @@ int main(int argc, char** argv) {
       "uavdyn"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "uavdyn 0.1.0");
-  app.footer(
-      "Units are in the column and option names: _deg degrees, _m metres, _mps metres per second.\n"
-      "Run 'uavdyn COMMAND --help' for the input and output of each command.\n"
-      "Exit status: 0 ok, 1 runtime error (e.g. a bad input line), 2 usage error.");
-  // Usage errors, like runtime errors, start with "error:" (CONVENTIONS: Errors).
-  app.failure_message([](const CLI::App* a, const CLI::Error& e) {
-    return "error: " + CLI::FailureMessage::simple(a, e);
-  });
   uavdyn::cli::register_geo_commands(app);
   uavdyn::cli::register_frames_demo_command(app);
   uavdyn::cli::register_sim_command(app);
   uavdyn::cli::register_trim_command(app);
   uavdyn::cli::register_linearize_command(app);
+  // Set after the commands are added: CLI11 copies a parent's footer into each new subcommand,
+  // where "Run 'uavdyn COMMAND --help'" would end that command's own help.
+  app.footer(
+      "Units are in the column and option names: _deg degrees, _m metres, _mps metres per second.\n"
+      "Run 'uavdyn COMMAND --help' for the input and output of each command.\n"
+      "Exit status: 0 ok, 1 runtime error (e.g. a bad input line), 2 usage error.");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;  // usage errors exit 2 (CONVENTIONS: Errors)
+    // Usage errors exit 2, with "error:" and the true reason (CONVENTIONS: Errors); --help wins
+    // over a bad argument beside it.
+    return uavdyn::cli::report_parse_error(app, e, uavdyn::cli::asks_for_help(argc, argv));
   }
   try {
     return uavdyn::cli::run_selected(app);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    // Library messages quote their input escaped already; this catches any raw byte left.
+    std::fprintf(stderr, "error: %s\n", uavdyn::cli::printable_message(e.what()).c_str());
     return 1;
   }
 }

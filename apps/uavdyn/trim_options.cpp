@@ -6,6 +6,7 @@
 #include <limits>
 #include <string_view>
 
+#include "commands.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/io/flight_setup.hpp"
 #include "uavdyn/math/types.hpp"
@@ -96,7 +97,8 @@ double parse_radius(const std::string& text) {
 
 void add_trim_options(CLI::App* sub, TrimCliOptions& o) {
   sub->add_option("AIRFRAME", o.airframe, "a bundled airframe's name (aerosonde, aerosonde-2012, zagi) or a file")
-      ->required();
+      ->required()
+      ->check(airframe_check());
   sub->add_option("--airspeed-mps", o.airspeed_mps, "airspeed Va relative to the air mass (m/s)")->capture_default_str();
   sub->add_option("--gamma-deg", o.gamma_deg, "flight-path angle relative to the air mass, climbing > 0 (deg)")
       ->capture_default_str();

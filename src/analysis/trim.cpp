@@ -3,6 +3,7 @@
 
 #include "uavdyn/analysis/trim.hpp"
 
+#include <limits>
 #include <Eigen/Dense>
 #include <cmath>
 #include <fmt/format.h>
@@ -229,9 +230,12 @@ TrimResult trim(const Model& model, const TrimSpec& requested, const TrimOptions
     }
   }
   result.residual_names = residual_names(model);
+  // The largest |residual|, or NaN when any is not finite (std::max would skip a NaN and report 0).
   result.residual_norm = 0.0;
   for (double e : result.residual) {
-    result.residual_norm = std::max(result.residual_norm, std::abs(e));
+    result.residual_norm = std::isfinite(e) && std::isfinite(result.residual_norm)
+                               ? std::max(result.residual_norm, std::abs(e))
+                               : std::numeric_limits<double>::quiet_NaN();
   }
   const internal::TrimVerdict verdict =
       internal::diagnose_trim(model, spec, result, p, options.tolerance, static_cast<int>(status));

@@ -148,11 +148,16 @@ double required_lift(const Model& model, const TrimValues& v, double radius) {
   return model.body().mass() * g * std::cos(gamma) * std::sqrt(1.0 + turn * turn);
 }
 
+bool finite(const Controls& u) {
+  return std::isfinite(u.elevator) && std::isfinite(u.aileron) && std::isfinite(u.rudder) &&
+         std::isfinite(u.throttle) && std::isfinite(u.flaps);
+}
+
 std::string largest_residual(const TrimResult& r) {
   std::size_t k = 0;
-  for (std::size_t i = 1; i < r.residual.size(); ++i) {
-    if (std::abs(r.residual[i]) > std::abs(r.residual[k])) {
-      k = i;
+  for (std::size_t i = 1; i < r.residual.size() && std::isfinite(r.residual[k]); ++i) {
+    if (!std::isfinite(r.residual[i]) || std::abs(r.residual[i]) > std::abs(r.residual[k])) {
+      k = i;  // a non-finite residual is the largest
     }
   }
   return fmt::format("{} = {:.3g}", r.residual_names[k], r.residual[k]);
@@ -164,6 +169,19 @@ TrimVerdict diagnose_trim(const Model& model, const TrimSpec& spec, const TrimRe
                           double tolerance, int solver_status) {
   const TrimValues& v = result.variables;
   const bool small = result.residual_norm <= tolerance && std::isfinite(result.residual_norm);
+  if (!std::isfinite(result.residual_norm) || !point.state.allFinite() || !finite(point.controls)) {
+    return {false, fmt::format("the model gives non-finite numbers at this flight condition ({}): no trim can be "
+                               "found here; check the airframe's coefficients and the flight condition",
+                               std::isfinite(result.residual_norm) ? std::string("a non-finite state or control")
+                                                                   : largest_residual(result))};
+  }
+  const FlightCondition fc = model.calc_flight_condition(0.0, point.state, point.controls,
+                                                         FlightConditionDetail::dynamics);
+  if (fc.atmosphere.out_of_range) {
+    return {false, fmt::format("h = {:.1f} m is outside the atmosphere model's valid range: the air there is "
+                               "extrapolated, so no trim is reported",
+                               fc.geo.h)};
+  }
   if (!point.geometry_ok) {
     return {false, fmt::format("no pitch attitude gives the flight-path angle {:.4g} deg with this alpha, sideslip "
                                "and bank",

@@ -1,8 +1,10 @@
 #include "uavdyn/dynamics/model.hpp"
 
 #include <cmath>
+#include <fmt/format.h>
 #include <utility>
 
+#include "uavdyn/core/error.hpp"
 #include "uavdyn/frames/wind_triangle.hpp"
 #include "uavdyn/math/quaternion.hpp"
 
@@ -35,9 +37,20 @@ Model::Model(const RigidBody& body, const Environment& env, std::vector<std::uni
     gust_offset_ = state_count_;  // one penetration state per gust (DiscreteGustModel::state_count)
     state_count_ += static_cast<int>(env_.gusts.size());
   }
+  int component_states = 0;
   for (auto& c : components_) {
     c->set_state_offset(state_count_);
     state_count_ += c->state_count();
+    component_states += c->state_count();
+  }
+  if (state_count_ > kMaxStates) {
+    // The state vector's storage is inline and fixed (no heap in the step): more states cannot be held.
+    throw ConfigError(fmt::format(
+        "the model has {} states, more than the limit of {} (the state vector's fixed storage): {} rigid-body, "
+        "{} actuator, {} turbulence, {} discrete-gust (one per gust), {} component (e.g. rotor speeds); use fewer "
+        "gusts or propulsion units with rotor dynamics",
+        state_count_, kMaxStates, static_cast<int>(StateIndex::kRigidBodyCount), controls_.state_count(),
+        env_.turbulence ? env_.turbulence->state_count() : 0, env_.gusts.size(), component_states));
   }
   const Geodetic& o = env_.earth.origin;
   north_per_lat_ = calc_meridian_radius(o.lat, env_.earth.ellipsoid) + o.h;

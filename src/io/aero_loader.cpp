@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "io/internal/sections.hpp"
+#include "uavdyn/core/limits.hpp"
 #include "uavdyn/math/types.hpp"
 
 namespace uavdyn::io_detail {
@@ -209,8 +210,14 @@ AeroTableParams read_table(const Value& item) {
   std::string shape;
   for (const Value& a : axis_items) {
     read_axis(a, t);
-    expected *= t.table.breakpoints.back().size();
-    shape += fmt::format("{}{}", shape.empty() ? "" : " x ", t.table.breakpoints.back().size());
+    const std::size_t n = t.table.breakpoints.back().size();
+    shape += fmt::format("{}{}", shape.empty() ? "" : " x ", n);
+    if (n > kMaxTableValues || expected > kMaxTableValues / n) {  // checked before it can wrap around
+      axes.fail_plain(fmt::format("a grid of {} points or more: more than the limit of {} values per table "
+                                  "(docs/limits.md)",
+                                  shape, kMaxTableValues));
+    }
+    expected *= n;
   }
   if (axis_items.size() == 1) {
     shape += "-point";

@@ -2,17 +2,69 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <charconv>
+#include <string_view>
 
 #include "io/internal/sections.hpp"
+#include "uavdyn/core/printable.hpp"
+#include "uavdyn/io/input_file.hpp"
 #include "uavdyn/math/types.hpp"
 
 namespace uavdyn::io_detail {
 
 namespace {
-
 namespace fs = std::filesystem;
+}  // namespace
+
+void parse_control_table(const std::string& text, const std::string& file, double scale, std::vector<double>& times,
+                         std::vector<double>& values) {
+  times.clear();
+  values.clear();
+  const auto field = [&](std::string_view s, int line_no, const char* what) {
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) {
+      s.remove_prefix(1);
+    }
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) {
+      s.remove_suffix(1);
+    }
+    double v = 0.0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) {
+      throw_config_error(file, line_no,
+                         fmt::format("{} = {}: expected a finite number (rows are time_s,value)", what,
+                                     printable(s, 40)));
+    }
+    return v;
+  };
+  std::size_t pos = 0;
+  int line_no = 0;
+  while (pos < text.size()) {
+    const std::size_t eol = std::min(text.find('\n', pos), text.size());
+    const std::string_view line(text.data() + pos, eol - pos);
+    pos = eol + 1;
+    ++line_no;
+    if (line_no == 1 || line.empty() || line == "\r" || line.front() == '#') {
+      continue;  // header or comment
+    }
+    const std::size_t comma = line.find(',');
+    if (comma == std::string_view::npos || line.find(',', comma + 1) != std::string_view::npos) {
+      throw_config_error(file, line_no,
+                         fmt::format("'{}': expected two values time_s,value separated by one comma",
+                                     printable(line, 60)));
+    }
+    const double t = field(line.substr(0, comma), line_no, "time_s");
+    const double v = field(line.substr(comma + 1), line_no, "value");
+    if (!times.empty() && !(t > times.back())) {
+      throw_config_error(file, line_no,
+                         fmt::format("time_s = {}: must be greater than the previous row's {} (strictly increasing)",
+                                     t, times.back()));
+    }
+    times.push_back(t);
+    values.push_back(v * scale);
+  }
+}
+
+namespace {
 
 ControlChannel read_channel(const Value& v) {
   return v.choice<ControlChannel>({{"elevator", ControlChannel::elevator},
@@ -22,35 +74,26 @@ ControlChannel read_channel(const Value& v) {
                                    {"flaps", ControlChannel::flaps}});
 }
 
-/// Reads a CSV table of time against value: a header line, then "time_s,value" rows. Values of
-/// surfaces are in degrees, of the throttle in 0..1 (the header names them, e.g. time_s,rudder_deg).
-void read_table(const Value& file_entry, const std::string& scenario_path, ControlEvent& e) {
+/// Reads a control table file (see parse_control_table) for the event `e`.
+void read_table(const Value& file_entry, const std::string& scenario_path, ControlEvent& e,
+                std::vector<std::string>& files_read) {
   const fs::path path = (fs::path(scenario_path).parent_path() / file_entry.string()).lexically_normal();
-  std::ifstream in(path);
-  if (!in) {
-    file_entry.fail(fmt::format("table file {} cannot be read", path.string()));
+  files_read.push_back(path.string());
+  std::string text;
+  try {
+    text = read_input_file(path.string());
+  } catch (const ConfigError& err) {
+    file_entry.fail(fmt::format("table file {}", err.what()));
   }
   const double scale = e.channel == ControlChannel::throttle ? 1.0 : kRadPerDeg;
-  std::string line;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line_no == 1 || line.empty() || line[0] == '#') {
-      continue;  // header or comment
-    }
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream ss(line);
-    double t = 0.0, v = 0.0;
-    std::string extra;
-    if (!(ss >> t >> v) || (ss >> extra) || !std::isfinite(t) || !std::isfinite(v)) {
-      throw_config_error(path.string(), line_no, "expected two finite numbers: time_s, value");
-    }
-    e.times.push_back(t);
-    e.values.push_back(v * scale);
+  parse_control_table(text, path.string(), scale, e.times, e.values);
+  if (e.times.empty()) {
+    file_entry.fail(fmt::format("table file {} holds no rows (expected a header line, then time_s,value rows)",
+                                path.string()));
   }
 }
 
-ControlEvent read_event(const Value& item, const std::string& scenario_path) {
+ControlEvent read_event(const Value& item, const std::string& scenario_path, std::vector<std::string>& files_read) {
   const MapReader r(item, {"type", "channel", "start_s", "duration_s", "amplitude_deg", "amplitude", "file"});
   ControlEvent e;
   e.kind = r.require("type").choice<ControlEvent::Kind>({{"step", ControlEvent::Kind::step},
@@ -63,7 +106,7 @@ ControlEvent read_event(const Value& item, const std::string& scenario_path) {
     for (const char* key : {"start_s", "duration_s", "amplitude_deg", "amplitude"}) {
       r.forbid(key, "a table gives its values in its file");
     }
-    read_table(r.require("file"), scenario_path, e);
+    read_table(r.require("file"), scenario_path, e, files_read);
     return e;
   }
   r.forbid("file", "only a table reads a file");
@@ -81,7 +124,8 @@ ControlEvent read_event(const Value& item, const std::string& scenario_path) {
 
 }  // namespace
 
-ControlTimelineParams read_controls(const Value& controls, const std::string& scenario_path) {
+ControlTimelineParams read_controls(const Value& controls, const std::string& scenario_path,
+                                    std::vector<std::string>& files_read) {
   const MapReader r(controls, {"elevator_deg", "aileron_deg", "rudder_deg", "flaps_deg", "throttle", "events"});
   ControlTimelineParams p;
   p.base.elevator = r.number_or("elevator_deg", 0.0) * kRadPerDeg;
@@ -93,7 +137,7 @@ ControlTimelineParams read_controls(const Value& controls, const std::string& sc
   }
   if (const auto events = r.find("events")) {
     for (const Value& item : events->items()) {
-      p.events.push_back(read_event(item, scenario_path));
+      p.events.push_back(read_event(item, scenario_path, files_read));
     }
   }
   r.validated([&](const std::string& prefix) { p.validate(prefix); });

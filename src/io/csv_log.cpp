@@ -1,34 +1,29 @@
 #include "uavdyn/io/csv_log.hpp"
 
+#include <cerrno>
 #include <cstdio>
-#include <filesystem>
+#include <cstring>
 #include <fmt/format.h>
+#include <iterator>
 #include <stdexcept>
+
+#include "uavdyn/io/output_file.hpp"
 
 namespace uavdyn {
 
-CsvLogWriter::CsvLogWriter(std::string path, const std::vector<std::string>& columns)
-    : path_(std::move(path)), partial_(path_ + ".partial"), columns_(columns.size()) {
-  file_ = std::fopen(partial_.c_str(), "w");
-  if (file_ == nullptr) {
-    throw std::runtime_error(fmt::format("cannot write the log file '{}'", path_));
-  }
+CsvLogWriter::CsvLogWriter(std::string path, const std::vector<std::string>& columns,
+                           const std::vector<std::string>& inputs)
+    : out_(std::make_unique<OutputFile>(std::move(path), inputs)), columns_(columns.size()) {
   std::string header;
   for (std::size_t i = 0; i < columns.size(); ++i) {
     header += (i ? "," : "") + columns[i];
   }
   header += '\n';
-  std::fputs(header.c_str(), file_);
+  std::fputs(header.c_str(), out_->stream());
   line_.reserve(columns_ * 24);
 }
 
-CsvLogWriter::~CsvLogWriter() {
-  if (file_ != nullptr) {
-    std::fclose(file_);
-    std::error_code ec;
-    std::filesystem::remove(partial_, ec);
-  }
-}
+CsvLogWriter::~CsvLogWriter() = default;
 
 void CsvLogWriter::write_row(const double* row) {
   line_.clear();
@@ -39,24 +34,31 @@ void CsvLogWriter::write_row(const double* row) {
     fmt::format_to(std::back_inserter(line_), "{}", row[i]);
   }
   line_ += '\n';
-  std::fwrite(line_.data(), 1, line_.size(), file_);
+  if (std::fwrite(line_.data(), 1, line_.size(), out_->stream()) != line_.size()) {
+    // A full disk or a file-size limit: stop now rather than fly the rest of the run for nothing.
+    throw std::runtime_error(fmt::format("cannot write the output file '{}': writing failed: {}", out_->path(),
+                                         std::strerror(errno)));
+  }
+}
+
+void CsvLogWriter::write_status(const std::string& reason, const std::string& message) {
+  std::string text = message;
+  for (char& c : text) {
+    if (c == '\n' || c == '\r') {
+      c = ' ';  // one status line, whatever the message holds
+    }
+  }
+  std::fprintf(out_->stream(), "# status: %s: %s\n", reason.c_str(), text.c_str());
 }
 
 void CsvLogWriter::finish(const std::string& reason, const std::string& message) {
-  std::fprintf(file_, "# status: %s: %s\n", reason.c_str(), message.c_str());
-  const bool ok = std::ferror(file_) == 0;
-  const bool closed = std::fclose(file_) == 0;
-  file_ = nullptr;
-  std::error_code ec;
-  if (!ok || !closed) {
-    std::filesystem::remove(partial_, ec);
-    throw std::runtime_error(fmt::format("writing the log file '{}' failed", path_));
-  }
-  std::filesystem::rename(partial_, path_, ec);
-  if (ec) {
-    std::filesystem::remove(partial_, ec);
-    throw std::runtime_error(fmt::format("cannot move the log into place at '{}'", path_));
-  }
+  write_status(reason, message);
+  out_->commit();
+}
+
+std::string CsvLogWriter::keep_partial(const std::string& reason, const std::string& message) {
+  write_status(reason, message);
+  return out_->keep_partial();
 }
 
 }  // namespace uavdyn

@@ -14,6 +14,10 @@ Scenario read_scenario(const Value& root, const std::string& name) {
   Scenario s;
   s.file = name;
   s.vehicle = read_scenario_vehicle(r.require("vehicle"), name);
+  s.input_files = {name};
+  if (s.vehicle.file != name) {
+    s.input_files.push_back(s.vehicle.file);
+  }
   EarthSection earth = read_earth(r.require("earth"));
   s.gravity = read_gravity(r.require("gravity"), earth);
   s.atmosphere = read_atmosphere(r.require("atmosphere"));
@@ -30,7 +34,7 @@ Scenario read_scenario(const Value& root, const std::string& name) {
   }
   s.initial = read_initial(r.require("initial"), s.initial_trim);
   if (const auto controls = r.find("controls")) {
-    s.controls = read_controls(*controls, name);  // table files: relative to the scenario's folder
+    s.controls = read_controls(*controls, name, s.input_files);  // tables: relative to the scenario's folder
   }
   // Default NED origin: the initial geodetic position (latitude, longitude and height), else 0, 0, 0.
   if (!earth.origin_given && s.initial.position_kind == InitialCondition::Position::geodetic) {

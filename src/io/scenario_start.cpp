@@ -2,11 +2,48 @@
 
 #include "uavdyn/io/scenario_start.hpp"
 
+#include <algorithm>
+#include <complex>
+#include <fmt/format.h>
+
+#include "uavdyn/analysis/step_stability.hpp"
 #include "uavdyn/core/error.hpp"
 
 namespace uavdyn {
 
+namespace {
+
+std::string prefix_of(const Scenario& scenario) { return scenario.file.empty() ? "" : scenario.file + ": "; }
+
+/// The RK4 step must not turn a decaying mode of the model at the start into a growing one (a run
+/// would otherwise "complete" with an absurd state): checked from the eigenvalues at x0.
+void check_step(const Scenario& scenario, const Model& model, const ScenarioStart& start) {
+  const SimSettings& s = scenario.simulation;
+  if (s.integrator != IntegratorKind::rk4) {
+    return;  // DP45 chooses its own steps
+  }
+  const double h = std::min(s.step, s.output_interval);
+  const Rk4StepCheck check = check_rk4_step(model, start.state, ControlTimeline(start.controls).at(0.0), h);
+  if (check.stable) {
+    return;
+  }
+  const std::complex<double> l = check.eigenvalue;
+  throw ConfigError(fmt::format(
+      "{}simulation.step_s = {}: too large for RK4 with this model: its mode of eigenvalue {:.4g}{:+.4g}i 1/s "
+      "(time constant {:.3g} s) would grow at this step instead of decaying; the largest stable step is {:.3g} s "
+      "(choose a few times less for accuracy, or integrator: dp45)",
+      prefix_of(scenario), h, l.real(), l.imag(), 1.0 / std::abs(l), check.largest_stable_step));
+}
+
+}  // namespace
+
 ScenarioStart make_scenario_start(const Scenario& scenario, const Model& model) {
+  ScenarioStart start = make_unchecked_start(scenario, model);
+  check_step(scenario, model, start);
+  return start;
+}
+
+ScenarioStart make_unchecked_start(const Scenario& scenario, const Model& model) {
   ScenarioStart start;
   start.controls = scenario.controls;
   if (!scenario.initial_trim) {
@@ -15,8 +52,7 @@ ScenarioStart make_scenario_start(const Scenario& scenario, const Model& model) 
   }
   TrimResult r = trim(model, *scenario.initial_trim);
   if (!r.converged) {
-    throw ConfigError((scenario.file.empty() ? "" : scenario.file + ": ") +
-                      "initial.trim: the trim did not converge: " + r.message);
+    throw ConfigError(prefix_of(scenario) + "initial.trim: the trim did not converge: " + r.message);
   }
   Controls& base = start.controls.base;
   base.elevator += r.controls.elevator;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "io/internal/sections.hpp"
+#include "uavdyn/core/limits.hpp"
 
 namespace uavdyn::io_detail {
 
@@ -46,6 +47,11 @@ SimSettings read_simulation(const Value& simulation, const std::optional<Value>&
     s.output_interval = 1.0 / hz;
     if (!(std::isfinite(s.output_interval) && s.output_interval > 0.0)) {
       rate_hz->fail("its interval 1/rate_hz must be a finite number of seconds");
+    }
+    if (const double rows = s.duration * hz; rows > kMaxLogRows) {
+      rate_hz->fail(fmt::format("duration_s * rate_hz = {:.3g} log rows, more than the limit of {:.0e} rows per run "
+                                "(the limit keeps a mistyped rate from filling the disk; docs/limits.md)",
+                                rows, kMaxLogRows));
     }
   }
   r.validated([&](const std::string& prefix) { s.validate(prefix); });

@@ -7,6 +7,8 @@
 
 #include "io/internal/sections.hpp"
 #include "uavdyn/io/airframe_path.hpp"
+#include "uavdyn/io/input_file.hpp"
+#include "uavdyn/io/scenario_text.hpp"
 
 namespace uavdyn {
 namespace io_detail {
@@ -72,13 +74,20 @@ VehicleConfig read_scenario_vehicle(const Value& entry, const std::string& scena
     entry.fail_plain(fmt::format("expected a vehicle file name or a vehicle mapping, got {}", entry.describe()));
   }
   std::string path;
+  const std::string folder = fs::path(scenario_name).parent_path().string();
   try {
-    path = resolve_airframe(entry.string(), fs::path(scenario_name).parent_path().string());
+    path = resolve_airframe(entry.string(), folder);
   } catch (const ConfigError& e) {
-    entry.fail(e.what());
+    // An unknown bare name; but when a non-regular file has that name, say what it is.
+    path = (fs::path(folder) / entry.string()).lexically_normal().string();
+    if (describe_non_regular(path).empty()) {
+      entry.fail(e.what());
+    }
   }
   if (!is_file(path)) {
-    entry.fail(fmt::format("vehicle file {} not found", path));
+    const std::string kind = describe_non_regular(path);
+    entry.fail(kind.empty() ? fmt::format("vehicle file {} not found", path)
+                            : fmt::format("vehicle file {} is {}, not a regular file", path, kind));
   }
   return load_vehicle(path);
 }
@@ -95,10 +104,16 @@ VehicleConfig load_vehicle(const std::string& path) {
         file = resolved;
       }
     } catch (const ConfigError& e) {
-      throw ConfigError(path + ": " + e.what());
+      if (describe_non_regular(path).empty()) {
+        throw ConfigError(path + ": " + e.what());
+      }  // else a FIFO, a folder ... of that name: load_yaml_file says what it is
     }
   }
   return io_detail::read_vehicle(io_detail::make_root_value(io_detail::load_yaml_file(file), file));
+}
+
+VehicleConfig load_vehicle_from_string(const std::string& text, const std::string& name) {
+  return io_detail::read_vehicle(io_detail::make_root_value(io_detail::parse_yaml_text(text, name), name));
 }
 
 }  // namespace uavdyn

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "uavdyn/core/error.hpp"
+#include "uavdyn/core/limits.hpp"
 
 namespace uavdyn {
 
@@ -32,8 +33,15 @@ void LookupTableParams::validate(const std::string& prefix) const {
             d, i, x[i], d, i - 1, x[i - 1]));
       }
     }
-    count *= x.size();
     shape += (d == 0 ? "" : " x ") + std::to_string(x.size());
+    // Checked before multiplying: the product of the counts may not wrap around (four axes of
+    // 65,536 breakpoints multiply to 2^64, which would read as 0 values).
+    if (x.size() > kMaxTableValues || count > kMaxTableValues / x.size()) {
+      throw ConfigError(fmt::format("{}.breakpoints: a grid of {} points or more: more than the limit of {} values "
+                                    "per table (uavdyn/core/limits.hpp; docs/limits.md)",
+                                    prefix, shape, kMaxTableValues));
+    }
+    count *= x.size();
   }
   if (values.size() != count) {
     throw ConfigError(fmt::format("{}.values: {} values: must be {} = {} (one per grid point, last dimension fastest)",

@@ -22,6 +22,8 @@ const char* to_string(StopReason reason) {
       return "integrator_failure";
     case StopReason::atmosphere_range:
       return "atmosphere_range";
+    case StopReason::interrupted:
+      return "interrupted";
   }
   return "unknown";
 }
@@ -53,8 +55,23 @@ double find_ground_crossing(const Model& model, double t0, double t1, double gro
 /// The parts of a run shared by both integrators: sampling, stop checks and progress.
 class RunMonitor {
  public:
-  RunMonitor(const Model& model, const SimSettings& settings, const SampleSink& sink, const ProgressSink& progress)
-      : model_(model), s_(settings), sink_(sink), progress_(progress), wall_start_(Clock::now()) {}
+  RunMonitor(const Model& model, const SimSettings& settings, const SampleSink& sink, const ProgressSink& progress,
+             const std::atomic<bool>* stop_request)
+      : model_(model),
+        s_(settings),
+        sink_(sink),
+        progress_(progress),
+        stop_request_(stop_request),
+        wall_start_(Clock::now()) {}
+
+  /// Whether the caller asked the run to stop; sets the result when it did.
+  bool interrupted(double t) {
+    if (stop_request_ == nullptr || !stop_request_->load(std::memory_order_relaxed)) {
+      return false;
+    }
+    stop(StopReason::interrupted, t, fmt::format("interrupted at t = {} s of {} s", t, s_.duration));
+    return true;
+  }
 
   /// Next output time after the last emitted sample.
   double next_output_time() const { return static_cast<double>(next_index_) * s_.output_interval; }
@@ -136,6 +153,7 @@ class RunMonitor {
   const SimSettings& s_;
   const SampleSink& sink_;
   const ProgressSink& progress_;
+  const std::atomic<bool>* stop_request_;
   Clock::time_point wall_start_;
   Clock::time_point last_progress_{};
   SimResult result_;
@@ -156,6 +174,9 @@ SimResult run_rk4(const Model& model, const StateVector& x0, const SimSettings& 
   StateVector x_prev = x0;
   mon.emit(t, x, u);
   while (t < s.duration) {
+    if (mon.interrupted(t)) {
+      return mon.finish(t, x, u);
+    }
     const double t_out = std::min(mon.next_output_time(), s.duration);
     double h = std::min(s.step, t_out - t);
     const bool lands_on_output = t + h >= t_out - 1e-9 * s.step;
@@ -219,6 +240,9 @@ SimResult run_dp45(const Model& model, const StateVector& x0, const SimSettings&
     normalize_attitude(out);
   };
   while (dp.t() < s.duration) {
+    if (mon.interrupted(dp.t())) {
+      return mon.finish(dp.t(), dp.x(), u);
+    }
     if (controls) {
       u = controls(dp.t());
     }
@@ -263,12 +287,13 @@ SimResult run_dp45(const Model& model, const StateVector& x0, const SimSettings&
 }  // namespace
 
 SimResult simulate(const Model& model, const StateVector& x0, const SimSettings& settings,
-                   const ControlSchedule& controls, const SampleSink& sink, const ProgressSink& progress) {
+                   const ControlSchedule& controls, const SampleSink& sink, const ProgressSink& progress,
+                   const std::atomic<bool>* stop_request) {
   settings.validate();
   if (model.has_turbulence() && settings.integrator != IntegratorKind::rk4) {
     throw ConfigError("simulation.integrator: turbulence needs the fixed-step rk4 integrator");
   }
-  RunMonitor mon(model, settings, sink, progress);
+  RunMonitor mon(model, settings, sink, progress, stop_request);
   if (!x0.allFinite() || x0.size() != model.state_count()) {
     mon.stop(StopReason::nonfinite, 0.0,
              fmt::format("the initial state is invalid (size {}, model needs {}; or non-finite)", x0.size(),

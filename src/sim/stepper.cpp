@@ -7,6 +7,8 @@
 
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/dynamics/state.hpp"
+#include "uavdyn/dynamics/validate_controls.hpp"
+#include "uavdyn/math/validate_rotation.hpp"
 
 namespace uavdyn {
 
@@ -22,6 +24,9 @@ StepperSettings StepperSettings::from(const SimSettings& sim) {
 void StepperSettings::validate(const std::string& prefix) const {
   if (!(std::isfinite(step) && step > 0.0)) {
     throw ConfigError(fmt::format("{}.step_s = {}: must be finite and > 0", prefix, step));
+  }
+  if (!(step >= kMinStep && step <= kMaxStep)) {
+    throw ConfigError(fmt::format("{}.step_s = {}: must be in [{}, {}] s", prefix, step, kMinStep, kMaxStep));
   }
   if (!std::isfinite(ground_height)) {
     throw ConfigError(fmt::format("{}.min_h_m = {}: must be finite", prefix, ground_height));
@@ -40,10 +45,21 @@ void Stepper::reset(const StateVector& x0, double t0) {
                                   model_.state_count()));
   }
   if (!x0.allFinite()) {
-    throw ConfigError("stepper: the state must be finite (it has NaN or infinite entries)");
+    Eigen::Index i = 0;
+    while (std::isfinite(x0[i])) {
+      ++i;
+    }
+    throw ConfigError(fmt::format("stepper: state[{}] ({}) = {}: must be finite", i,
+                                  model_.state_names()[static_cast<std::size_t>(i)], x0[i]));
   }
-  if (!std::isfinite(t0)) {
-    throw ConfigError(fmt::format("stepper: t0_s = {}: must be finite", t0));
+  const Vec4 q = x0.segment<4>(StateIndex::kQuaternion);
+  if (const auto rule = check_unit_quaternion(q)) {
+    throw ConfigError(fmt::format("stepper: state[{}..{}] (qw, qx, qy, qz) = {}: {}", StateIndex::kQuaternion,
+                                  StateIndex::kQuaternion + 3, format_quaternion(q), *rule));
+  }
+  if (!(std::isfinite(t0) && std::abs(t0) <= kMaxAbsTime)) {
+    throw ConfigError(fmt::format("stepper: t0_s = {}: must be finite and in [-{}, {}] s", t0, kMaxAbsTime,
+                                  kMaxAbsTime));
   }
   x_ = x0;
   x_prev_ = x0;
@@ -56,6 +72,16 @@ void Stepper::reset(const StateVector& x0, double t0) {
   reason_ = StopReason::completed;
   message_.clear();
   fc_ = model_.calc_flight_condition(t_, x_, u_, FlightConditionDetail::full);
+  if (fc_.atmosphere.out_of_range) {
+    stop_(StopReason::atmosphere_range,
+          fmt::format("h = {:.1f} m is outside the atmosphere model's valid range at the start, t = {} s", fc_.geo.h,
+                      t_));
+  }
+}
+
+void Stepper::set_controls(const Controls& u) {
+  validate_controls(u, "stepper.controls");
+  u_ = u;
 }
 
 void Stepper::stop_(StopReason reason, std::string message) {

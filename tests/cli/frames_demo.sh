@@ -45,10 +45,11 @@ awk '$1 == "waypoint" { print $3, $4, $5 }' "$demo" | "$UAVDYN" geo2ecef |
 grep -o "p_EoP_E = ([^)]*)" "$report" | sed 's/p_EoP_E = //' >"$TMP/ecef_got.txt"
 diff "$TMP/ecef_got.txt" "$TMP/ecef_want.txt" >&2 || fail "frames-demo ECEF differs from geo2ecef"
 
-# bad scenarios: exit 1 with "error:" naming the file and line
+# a missing file is a usage error (exit 2), as for sim
 run_cmd "$TMP/out.txt" "$TMP/err.txt" "$UAVDYN" frames-demo "$TMP/no-such-file.txt"
-expect_rc 1 "frames-demo on a missing file"
-contains "$TMP/err.txt" "error:" "frames-demo on a missing file"
+expect_rc 2 "frames-demo on a missing file"
+contains "$TMP/err.txt" "error: frames-demo: file: $TMP/no-such-file.txt: file not found" "frames-demo on a missing file"
+# bad scenarios: exit 1 with "error:" naming the file and line
 grep -v '^wind_mps' "$demo" >"$TMP/no_wind.txt"
 run_cmd "$TMP/out.txt" "$TMP/err.txt" "$UAVDYN" frames-demo "$TMP/no_wind.txt"
 expect_rc 1 "frames-demo without wind"

@@ -15,7 +15,7 @@ expect_config_error() {
   expect_rc 1 "$name"
   grep -qE "^error: $TMP/$name.yaml:[0-9]+: " "$TMP/err.txt" || { cat "$TMP/err.txt" >&2; fail "$name: no file:line"; }
   contains "$TMP/err.txt" "$text" "$name"
-  [[ ! -e $TMP/$name.csv && ! -e $TMP/$name.csv.partial ]] || fail "$name left an output file"
+  compgen -G "$TMP/$name.csv*" >/dev/null && fail "$name left an output file"; true
 }
 
 expect_config_error misspelt 's/duration_s:/duraton_s:/' "unknown key 'duraton_s' in simulation (did you mean 'duration_s'?)"
@@ -45,7 +45,8 @@ run_cmd "$TMP/out.txt" "$TMP/err.txt" "$UAVDYN" sim "$TMP/none.yaml" -o "$TMP/x.
 expect_rc 2 "missing scenario"
 run_cmd "$TMP/out.txt" "$TMP/err.txt" "$UAVDYN" sim "$base" -o "$TMP/no/such/dir/x.csv"
 expect_rc 1 "unwritable output"
-contains "$TMP/err.txt" "cannot write the log file" "unwritable output"
+contains "$TMP/err.txt" "cannot write the output file" "unwritable output"
+contains "$TMP/err.txt" "No such file or directory" "unwritable output"
 # No output named at all.
 run_cmd "$TMP/out.txt" "$TMP/err.txt" "$UAVDYN" sim "$base"
 expect_rc 2 "no output"

@@ -94,6 +94,9 @@ struct Scenario {
   /// Key `output.component_forces` (default false): log the force and moment of each component
   /// (LogOptions::component_forces).
   bool component_forces = false;
+  /// The files this scenario was read from: the scenario file, the vehicle file and each control
+  /// table, in the order read (an output may not be one of them; see OutputFile).
+  std::vector<std::string> input_files;
 };
 
 /// Reads and validates a vehicle file (docs/scenario_format.md, "Vehicle file"). `path` may also

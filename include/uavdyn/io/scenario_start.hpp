@@ -22,6 +22,15 @@ struct ScenarioStart {
 /// commands of the scenario's `controls` (which, like its events, are then offsets from the trim).
 /// Throws ConfigError "<file>: initial.trim: the trim did not converge: <reason>" when the trim
 /// fails (the flight it asks for does not exist for this airframe).
+///
+/// With the RK4 integrator the step (the smaller of step_s and the output interval) is checked
+/// against the model's modes at x0 (check_rk4_step, uavdyn/analysis/step_stability.hpp): a step
+/// at which a decaying mode would grow throws ConfigError "<file>: simulation.step_s = ...: too
+/// large for RK4 ..." with the mode and the largest stable step.
 ScenarioStart make_scenario_start(const Scenario& scenario, const Model& model);
+
+/// make_scenario_start without the check of the RK4 step (for a caller that steps with a step of
+/// its own, such as the Stepper with its step_s, and checks that step itself).
+ScenarioStart make_unchecked_start(const Scenario& scenario, const Model& model);
 
 }  // namespace uavdyn

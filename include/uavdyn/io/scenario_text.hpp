@@ -19,4 +19,9 @@ namespace uavdyn {
 /// Throws ConfigError "<name>:<line>: <key path>...: <rule>", the line counted in `text`.
 Scenario load_scenario_from_string(const std::string& text, const std::string& name);
 
+/// Reads and validates a vehicle (airframe) from YAML text: the schema, rules and messages of
+/// load_vehicle (docs/scenario_format.md, "Vehicle file"), with `name` in the place of the file
+/// name (also VehicleConfig::file). Throws ConfigError "<name>:<line>: <key path>...: <rule>".
+VehicleConfig load_vehicle_from_string(const std::string& text, const std::string& name);
+
 }  // namespace uavdyn

@@ -3,6 +3,7 @@
 /// Flies a Model from an initial state: integration, output at exact times, and the stop rules
 /// (duration reached, ground reached, non-finite state, integrator failure).
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -45,9 +46,10 @@ enum class StopReason {
   nonfinite,           ///< the state or its derivative became NaN or infinite
   integrator_failure,  ///< the adaptive step fell below its floor
   atmosphere_range,    ///< h left the atmosphere model's valid range (US 1976: -5 km to 86 km)
+  interrupted,         ///< the caller asked the run to stop (a signal: SIGINT, SIGTERM)
 };
 
-/// "completed", "ground", "nonfinite", "integrator_failure", "atmosphere_range".
+/// "completed", "ground", "nonfinite", "integrator_failure", "atmosphere_range", "interrupted".
 const char* to_string(StopReason reason);
 
 /// Outcome of a run.
@@ -76,7 +78,12 @@ using ControlSchedule = std::function<Controls(double t)>;
 /// (TurbulenceHold, in a DerivativeWorkspace), over the step; turbulence needs the fixed-step
 /// RK4 (ConfigError with DP45, whose variable steps would change the noise's intensity). Never
 /// throws for a numerical outcome: the result says how the run ended.
+///
+/// `stop_request`, when given, is read before every step: once it is true the run ends at the
+/// state reached with StopReason::interrupted (a signal handler may set it: std::atomic<bool> is
+/// lock-free, so setting it is async-signal-safe).
 SimResult simulate(const Model& model, const StateVector& x0, const SimSettings& settings,
-                   const ControlSchedule& controls, const SampleSink& sink, const ProgressSink& progress = {});
+                   const ControlSchedule& controls, const SampleSink& sink, const ProgressSink& progress = {},
+                   const std::atomic<bool>* stop_request = nullptr);
 
 }  // namespace uavdyn

@@ -86,8 +86,17 @@ InitialCondition read_initial(const Value& initial, std::optional<TrimSpec>& tri
 SimSettings read_simulation(const Value& simulation, const std::optional<Value>& rate_hz);
 
 
-/// `controls:` base commands and events; table files are relative to the scenario's folder.
-ControlTimelineParams read_controls(const Value& controls, const std::string& scenario_path);
+/// Parses a control table file's text: a header line, then rows "time_s,value" (blank lines and
+/// lines starting with '#' skipped), times strictly increasing. `scale` multiplies each value
+/// (pi/180 for a surface in degrees, 1 for the throttle). Throws ConfigError "<file>:<line>: ..."
+/// for a row that is not two finite numbers or a time that does not increase.
+void parse_control_table(const std::string& text, const std::string& file, double scale, std::vector<double>& times,
+                         std::vector<double>& values);
+
+/// `controls:` base commands and events; table files are relative to the scenario's folder, and
+/// each table file read is appended to `files_read`.
+ControlTimelineParams read_controls(const Value& controls, const std::string& scenario_path,
+                                    std::vector<std::string>& files_read);
 
 /// A whole scenario from its top-level mapping; `name` is the file (or text) name that messages
 /// give and that relative paths (vehicle files, control tables) are resolved against.

@@ -5,11 +5,13 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <system_error>
 
+#include <yaml-cpp/depthguard.h>
+
 #include "io/internal/suggest.hpp"
+#include "uavdyn/core/printable.hpp"
+#include "uavdyn/io/input_file.hpp"
 
 namespace uavdyn::io_detail {
 
@@ -23,27 +25,20 @@ void throw_config_error(const std::string& file, int line, const std::string& me
 }
 
 YAML::Node load_yaml_file(const std::string& path) {
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (!fs::exists(status)) {
-    throw_config_error(path, 0, "file not found");
-  }
-  if (fs::is_directory(status)) {
-    throw_config_error(path, 0, "is a directory, not a file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  if (in) {
-    text << in.rdbuf();
-  }
-  if (!in || in.bad()) {
-    throw_config_error(path, 0, "cannot be read (check the permissions)");
-  }
+  return parse_yaml_text(read_input_file(path), path);
+}
+
+YAML::Node parse_yaml_text(const std::string& text, const std::string& path) {
   std::vector<YAML::Node> documents;
   try {
-    documents = YAML::LoadAll(text.str());
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw_config_error(path, e.mark.is_null() ? 0 : e.mark.line + 1,
+                       "malformed YAML: nested too deeply (lists or mappings inside each other more than the "
+                       "parser's limit of about 2,000 levels)");
   } catch (const YAML::Exception& e) {
-    throw_config_error(path, e.mark.is_null() ? 0 : e.mark.line + 1, fmt::format("malformed YAML: {}", e.msg));
+    throw_config_error(path, e.mark.is_null() ? 0 : e.mark.line + 1,
+                       fmt::format("malformed YAML: {}", printable(e.msg, 200)));
   }
   if (documents.empty()) {
     return YAML::Node(YAML::NodeType::Null);
@@ -62,6 +57,10 @@ YAML::Node load_yaml_file(const std::string& path) {
 namespace {
 
 bool is_quoted(const YAML::Node& node) { return node.Tag() == "!"; }
+
+/// A scalar with an explicit tag (!!str, !!int, !custom): yaml-cpp keeps the text, so without this
+/// check `!!str 5` would read as the number 5 although the tag says it is a string.
+bool is_tagged(const YAML::Node& node) { return node.Tag() != "?" && node.Tag() != "!" && !node.Tag().empty(); }
 
 std::string lower(std::string_view s) {
   std::string out(s);
@@ -95,12 +94,12 @@ std::string Value::describe() const {
     case YAML::NodeType::Scalar:
       break;
   }
-  return fmt::format("'{}'", node_.Scalar());
+  return fmt::format("'{}'", printable(node_.Scalar()));
 }
 
 void Value::fail(std::string_view rule) const {
   if (node_.IsScalar() && !path_.empty()) {
-    throw_config_error(file_, line_, fmt::format("{} = {}: {}", path_, node_.Scalar(), rule));
+    throw_config_error(file_, line_, fmt::format("{} = {}: {}", path_, printable(node_.Scalar()), rule));
   }
   fail_plain(rule);
 }
@@ -118,7 +117,11 @@ double Value::number() const {
   }
   const std::string& s = node_.Scalar();
   if (is_quoted(node_)) {
-    fail(fmt::format("expected a number, got the quoted string \"{}\"", s));
+    fail(fmt::format("expected a number, got the quoted string \"{}\"", printable(s)));
+  }
+  if (is_tagged(node_)) {
+    fail_plain(fmt::format("expected a plain number, got a value with the YAML tag {} (write the number "
+                           "without a tag)", printable(node_.Tag())));
   }
   if (is_non_finite_word(s)) {
     fail("must be finite (NaN and infinity are not allowed)");
@@ -161,8 +164,8 @@ bool Value::boolean() const {
   if (!node_.IsScalar()) {
     fail_plain(fmt::format("expected true or false, got {}", describe()));
   }
-  if (is_quoted(node_)) {
-    fail("expected true or false, got a quoted string");
+  if (is_quoted(node_) || is_tagged(node_)) {
+    fail("expected true or false, got a quoted or tagged value");
   }
   const std::string t = lower(node_.Scalar());
   if (t == "true") {
@@ -236,9 +239,13 @@ MapReader::MapReader(const Value& value, std::initializer_list<std::string_view>
       throw_config_error(file(), line, fmt::format("keys {} must be plain words", where));
     }
     const std::string& name = key.Scalar();
+    if (is_tagged(key) || is_quoted(key)) {
+      throw_config_error(file(), line, fmt::format("key '{}' {}: keys must be plain words (no quotes or tags)",
+                                                   printable(name), where));
+    }
     if (std::find(allowed_.begin(), allowed_.end(), name) == allowed_.end()) {
       const std::optional<std::string> guess = find_closest_key(name, allowed_);
-      std::string message = fmt::format("unknown key '{}' {}", name, where);
+      std::string message = fmt::format("unknown key '{}' {}", printable(name), where);
       message += guess ? fmt::format(" (did you mean '{}'?)", *guess)
                        : fmt::format(" (allowed: {})", fmt::join(allowed_, ", "));
       throw_config_error(file(), line, message);

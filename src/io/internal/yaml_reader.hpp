@@ -38,7 +38,13 @@ namespace uavdyn::io_detail {
 /// Reads and parses a YAML file holding one document. Throws ConfigError when the file does not
 /// exist, is a directory or cannot be read, when the YAML is malformed (with the line yaml-cpp
 /// reports), or when it holds more than one document. An empty file gives a null node.
+/// The file is read with read_input_file (include/uavdyn/io/input_file.hpp): a path that is not a
+/// regular file, or is larger than kMaxInputFileBytes, fails with its reason.
 YAML::Node load_yaml_file(const std::string& path);
+
+/// Parses YAML text holding one document, with load_yaml_file's rules and messages; `path` names
+/// the text in messages.
+YAML::Node parse_yaml_text(const std::string& text, const std::string& path);
 
 class MapReader;
 class Value;

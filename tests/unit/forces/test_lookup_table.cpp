@@ -15,6 +15,7 @@
 
 #include "allocation_counter.hpp"
 #include "uavdyn/core/error.hpp"
+#include "uavdyn/core/limits.hpp"
 #include "uavdyn/math/lookup_table.hpp"
 
 namespace uavdyn {
@@ -219,6 +220,30 @@ TEST(LookupTable, ValidationMessages) {
             }),
             "vehicle.aerodynamics.CD[2].values[0] = nan: must be finite");
   EXPECT_NO_THROW(make({{0, 1}}, {0, 1}).validate("t"));
+}
+
+// Four axes of 65,536 breakpoints multiply to 2^64, which wrapped around to 0 in a size_t: a table
+// with no values then passed validation and the lookup read nothing (issue 13). The product is now
+// checked against kMaxTableValues before each multiplication.
+TEST(LookupTable, GridLargerThanTheLimitIsRefusedBeforeItsProductCanWrap) {
+  std::vector<double> axis(65536);
+  for (std::size_t i = 0; i < axis.size(); ++i) {
+    axis[i] = static_cast<double>(i);
+  }
+  LookupTableParams p;
+  p.breakpoints = {axis, axis, axis, axis};
+  const std::string wrapped = message_of([&] { p.validate("t"); });
+  EXPECT_NE(wrapped.find("t.breakpoints: a grid of 65536 x 65536"), std::string::npos) << wrapped;
+  EXPECT_NE(wrapped.find("more than the limit of 10000000 values per table"), std::string::npos) << wrapped;
+  // Past the limit without wrapping: 4,000 x 3,000 = 1.2e7 points.
+  p.breakpoints = {std::vector<double>(axis.begin(), axis.begin() + 4000),
+                   std::vector<double>(axis.begin(), axis.begin() + 3000)};
+  EXPECT_NE(message_of([&] { p.validate("t"); }).find("more than the limit"), std::string::npos);
+  // Within it the counts are compared as before.
+  p.breakpoints = {std::vector<double>(axis.begin(), axis.begin() + 4000), {0, 1}};
+  EXPECT_EQ(message_of([&] { p.validate("t"); }),
+            "t.values: 0 values: must be 4000 x 2 = 8000 (one per grid point, last dimension fastest)");
+  EXPECT_GE(kMaxTableValues, std::uint64_t{1000000});  // a million-value table stays possible
 }
 
 }  // namespace

@@ -448,7 +448,8 @@ TEST(ScenarioErrors, ADirectoryIsNotAFile) {
     (void)load_scenario(files.dir());
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), files.dir() + ": is a directory, not a file");
+    EXPECT_EQ(std::string(e.what()),
+              files.dir() + ": is a directory, not a regular file: uavdyn reads its inputs only from regular files");
   }
 }
 
@@ -848,7 +849,37 @@ TEST(ScenarioControls, ErrorsNameTheLineAndKey) {
   EXPECT_NE(msg.find("controls.throttle = 1.6"), std::string::npos) << msg;
   fs::remove(table);
   msg = scenario_error(files, kGood + kControls);
-  EXPECT_NE(msg.find("rudder.csv cannot be read"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("controls.events[2].file = rudder.csv: table file " + files.dir() + "/rudder.csv: file not found"),
+            std::string::npos)
+      << msg;
+}
+
+// The control table file: rows of two finite numbers with increasing times, each error at the
+// table's own line; a path that is not a regular file says what it is (issue 13, classes 2 and 5).
+TEST(ScenarioControls, TableFileErrorsNameTheTableLine) {
+  const TempFiles files;
+  const std::string table = files.dir() + "/rudder.csv";
+  const auto table_error = [&](const std::string& rows) {
+    files.write("rudder.csv", "time_s,rudder_deg\n" + rows);
+    return scenario_error(files, kGood + kControls);
+  };
+  EXPECT_NE(table_error("0,0\n1,nan\n").find(table + ":3: value = nan: expected a finite number"),
+            std::string::npos);
+  EXPECT_NE(table_error("0,0\n1,inf\n").find(table + ":3: value = inf"), std::string::npos);
+  EXPECT_NE(table_error("0,0\n1\n").find(table + ":3: '1': expected two values"), std::string::npos);
+  EXPECT_NE(table_error("0,0\n1,2,3\n").find(table + ":3: '1,2,3': expected two values"), std::string::npos);
+  EXPECT_NE(table_error("0,0\n2,1\n1,1\n").find(table + ":4: time_s = 1: must be greater than the previous row's 2"),
+            std::string::npos);
+  const std::string binary = table_error("0,0\n\x01\xff,\x1b[2J\n");
+  EXPECT_NE(binary.find(table + ":3: time_s = \\x01\\xff: expected a finite number"), std::string::npos) << binary;
+  EXPECT_EQ(binary.find('\x1b'), std::string::npos) << "raw bytes printed back";
+  EXPECT_NE(table_error("").find("holds no rows"), std::string::npos);
+  files.write("rudder.csv", "time_s,rudder_deg\r\n0,0\r\n2,4\r\n");  // CRLF rows are fine
+  EXPECT_NO_THROW(load_scenario(files.write("scenario.yaml", kGood + kControls)));
+  fs::remove(table);
+  fs::create_directory(table);
+  EXPECT_NE(scenario_error(files, kGood + kControls).find(table + ": is a directory, not a regular file"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -3,12 +3,13 @@
 // held over each step (and, with turbulence, the same seeded noise per step), so with steps that
 // simulate() does not shorten (a power-of-two step that divides the output interval, both exact
 // in binary) the states are bit-identical, and the stop rules give the same time, state and
-// message. Plus: a step does not allocate, and bad settings
-// and states are ConfigErrors.
+// message. Plus: a step does not allocate, and bad settings, states, times and controls are
+// ConfigErrors that name the value and leave the stepper as it was (issue 13, class 3).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -16,6 +17,7 @@
 
 #include "allocation_counter.hpp"
 #include "uavdyn/core/error.hpp"
+#include "uavdyn/dynamics/control_system.hpp"
 #include "uavdyn/dynamics/model.hpp"
 #include "uavdyn/io/scenario.hpp"
 #include "uavdyn/io/scenario_start.hpp"
@@ -378,6 +380,158 @@ TEST(Stepper, RejectsBadSettingsAndStates) {
   nan_state[4] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(stepper.reset(nan_state), ConfigError);
   EXPECT_THROW(stepper.reset(x0, std::numeric_limits<double>::infinity()), ConfigError);
+}
+
+// ---- hostile input (issue 13, class 3): every bad value is a ConfigError naming it, and leaves the
+// stepper as it was ----------------------------------------------------------------------------------
+
+std::string config_error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(no ConfigError)";
+}
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+TEST(StepperHostileInput, NonFiniteControlsAreRejectedAndTheOldOnesKept) {
+  std::vector<std::unique_ptr<ForceComponent>> parts;
+  parts.push_back(std::make_unique<ControlForce>());
+  const Model model = flat_model(std::move(parts));
+  Stepper stepper(model, launch(model, 100.0, Vec3(10.0, 0.0, 0.0)), StepperSettings{});
+  Controls good;
+  good.throttle = 0.25;
+  stepper.set_controls(good);
+  Controls bad = good;
+  bad.throttle = kNaN;
+  EXPECT_EQ(config_error_of([&] { stepper.set_controls(bad); }),
+            "stepper.controls.throttle = nan: must be finite and in [0, 1]");
+  bad = good;
+  bad.elevator = kInf;
+  EXPECT_EQ(config_error_of([&] { stepper.set_controls(bad); }),
+            "stepper.controls.elevator_rad = inf: must be finite");
+  bad = good;
+  bad.aileron = -kInf;
+  EXPECT_EQ(config_error_of([&] { stepper.set_controls(bad); }),
+            "stepper.controls.aileron_rad = -inf: must be finite");
+  bad = good;
+  bad.rudder = kNaN;
+  EXPECT_EQ(config_error_of([&] { stepper.set_controls(bad); }), "stepper.controls.rudder_rad = nan: must be finite");
+  bad = good;
+  bad.flaps = kNaN;
+  EXPECT_EQ(config_error_of([&] { stepper.set_controls(bad); }), "stepper.controls.flaps_rad = nan: must be finite");
+  EXPECT_EQ(stepper.controls().throttle, 0.25);  // unchanged by the rejected calls
+  EXPECT_TRUE(stepper.step());
+  EXPECT_TRUE(stepper.x().allFinite());
+}
+
+TEST(StepperHostileInput, AThrottleOutsideZeroToOneIsRejectedAsTheScenarioReaderDoes) {
+  const Model model = flat_model({});
+  Stepper stepper(model, launch(model, 100.0, Vec3::Zero()), StepperSettings{});
+  Controls u;
+  for (const double throttle : {2.0, -1.0, 1.0 + 1e-12, -1e-300}) {
+    u.throttle = throttle;
+    EXPECT_NE(config_error_of([&] { stepper.set_controls(u); }).find("stepper.controls.throttle = "),
+              std::string::npos)
+        << throttle;
+  }
+  for (const double throttle : {0.0, 0.5, 1.0}) {  // the ends of the range are good
+    u.throttle = throttle;
+    stepper.set_controls(u);
+    EXPECT_EQ(stepper.controls().throttle, throttle);
+  }
+}
+
+TEST(StepperHostileInput, ASurfaceCommandBeyondItsActuatorLimitIsSaturated) {
+  // The control system's rule (control_system.hpp): the effective deflection is the command clamped
+  // to [min, max]. An elevator limited to +-0.3 rad, commanded 5 rad, deflects 0.3 rad.
+  ControlSystemParams cs;
+  cs.actuators[0].min = -0.3;
+  cs.actuators[0].max = 0.3;
+  std::vector<std::unique_ptr<ForceComponent>> parts;
+  parts.push_back(std::make_unique<ControlForce>());
+  MassProperties mass;
+  mass.mass = 2.0;
+  mass.I_Bo_B = Vec3(0.1, 0.2, 0.25).asDiagonal();
+  const Environment env;
+  const Model model(RigidBody(mass), env, std::move(parts), ControlSystem(cs));
+  Stepper stepper(model, launch(model, 100.0, Vec3::Zero()), StepperSettings{});
+  Controls u;
+  u.elevator = 5.0;
+  stepper.set_controls(u);
+  ASSERT_TRUE(stepper.step());
+  EXPECT_EQ(stepper.flight_condition().deflections.elevator, 0.3);
+  EXPECT_EQ(stepper.controls().elevator, 5.0);  // the command is kept as given
+}
+
+TEST(StepperHostileInput, AbsurdStepsAreRejected) {
+  const Model model = flat_model({});
+  const StateVector x0 = launch(model, 100.0, Vec3::Zero());
+  StepperSettings s;
+  const auto error_for = [&](double step) {
+    s.step = step;
+    return config_error_of([&] { Stepper st(model, x0, s); });
+  };
+  EXPECT_EQ(error_for(kNaN), "stepper.step_s = nan: must be finite and > 0");
+  EXPECT_EQ(error_for(-0.01), "stepper.step_s = -0.01: must be finite and > 0");
+  EXPECT_EQ(error_for(kInf), "stepper.step_s = inf: must be finite and > 0");
+  EXPECT_EQ(error_for(1e-9), "stepper.step_s = 1e-09: must be in [1e-06, 10] s");
+  EXPECT_EQ(error_for(3600.0), "stepper.step_s = 3600: must be in [1e-06, 10] s");
+  EXPECT_EQ(error_for(StepperSettings::kMinStep), "(no ConfigError)");
+  EXPECT_EQ(error_for(StepperSettings::kMaxStep), "(no ConfigError)");
+}
+
+TEST(StepperHostileInput, ABadStateOrTimeNamesTheEntryAndKeepsTheRun) {
+  const Model model = flat_model({});
+  const StateVector x0 = launch(model, 100.0, Vec3(5.0, 0.0, 0.0));
+  Stepper stepper(model, x0, StepperSettings{});
+  ASSERT_TRUE(stepper.step());
+  const StateVector x1 = stepper.x();
+  const double t1 = stepper.t();
+
+  StateVector bad = x0;
+  bad[4] = kNaN;
+  EXPECT_EQ(config_error_of([&] { stepper.reset(bad); }), "stepper: state[4] (v_mps) = nan: must be finite");
+  bad = x0;
+  bad[0] = -kInf;
+  EXPECT_EQ(config_error_of([&] { stepper.reset(bad); }), "stepper: state[0] (north_m) = -inf: must be finite");
+  bad = x0;
+  bad.segment<4>(6).setZero();  // a zero quaternion: calc_R_from_q would make it the identity
+  EXPECT_EQ(config_error_of([&] { stepper.reset(bad); }),
+            "stepper: state[6..9] (qw, qx, qy, qz) = [0, 0, 0, 0]: must be a unit quaternion, | |q| - 1 | <= 1e-06 "
+            "(norm 0)");
+  bad = x0;
+  bad.segment<4>(6) *= 2.0;  // not a unit quaternion
+  EXPECT_NE(config_error_of([&] { stepper.reset(bad); }).find("must be a unit quaternion"), std::string::npos);
+  EXPECT_NE(config_error_of([&] { stepper.reset(x0, kNaN); }).find("stepper: t0_s = nan: must be finite"),
+            std::string::npos);
+  EXPECT_EQ(config_error_of([&] { stepper.reset(x0, 1e12); }),
+            "stepper: t0_s = 1000000000000: must be finite and in [-1000000000, 1000000000] s");
+  // Every rejected reset left the run where it was.
+  EXPECT_EQ(stepper.t(), t1);
+  expect_same_state(stepper.x(), x1, "after rejected resets");
+  EXPECT_EQ(stepper.steps(), 1);
+
+  // A quaternion within the tolerance is taken as given (the step normalizes it, as simulate's does).
+  StateVector almost = x0;
+  almost.segment<4>(6) *= 1.0 + 1e-9;
+  stepper.reset(almost);
+  ASSERT_TRUE(stepper.step());
+  EXPECT_NEAR(stepper.x().segment<4>(6).norm(), 1.0, 1e-15);
+}
+
+TEST(StepperHostileInput, AStartOutsideTheAtmosphereStopsAtOnce) {
+  // US 1976 is valid from -5 km to 86 km: a start at 200 km is flagged, never stepped as a good state.
+  const Model model = flat_model({});
+  Stepper stepper(model, launch(model, 200'000.0, Vec3::Zero()), StepperSettings{});
+  EXPECT_TRUE(stepper.stopped());
+  EXPECT_EQ(stepper.reason(), StopReason::atmosphere_range);
+  EXPECT_NE(stepper.message().find("outside the atmosphere model's valid range"), std::string::npos);
+  EXPECT_FALSE(stepper.step());
+  EXPECT_EQ(stepper.steps(), 0);
 }
 
 TEST(StepperSettings, FromSimSettingsTakesTheStepAndTheStopRules) {
