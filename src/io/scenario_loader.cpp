@@ -42,7 +42,14 @@ Scenario read_scenario(const Value& root, const std::string& name) {
   }
   s.earth = earth.earth;
   const OutputSection output = read_output(r.find("output"));
-  s.simulation = read_simulation(r.require("simulation"), output.rate_hz);
+  const Value simulation = r.require("simulation");
+  s.simulation = read_simulation(simulation, output.rate_hz);
+  if (s.turbulence && s.simulation.integrator != IntegratorKind::rk4) {
+    const YAML::Node integrator = simulation.node()["integrator"];
+    throw_config_error(name, integrator.Mark().is_null() ? simulation.line() : integrator.Mark().line + 1,
+                       "simulation.integrator = dp45: turbulence needs the fixed-step rk4 integrator (the "
+                       "noise's intensity is set by the step)");
+  }
   s.output_file = output.file;
   s.component_forces = output.component_forces;
   return s;

@@ -47,6 +47,22 @@ run_cmd "$TMP/out.txt" "$TMP/err.txt" "$UAVDYN" sim "$base" -o "$TMP/no/such/dir
 expect_rc 1 "unwritable output"
 contains "$TMP/err.txt" "cannot write the output file" "unwritable output"
 contains "$TMP/err.txt" "No such file or directory" "unwritable output"
+# A single huge RK4 step "completed" with an absurd state: now refused before the run, with the mode
+# that limits the step (the Aerosonde's actuators, time constant 0.02 s: RK4 is stable below
+# 2.785 x 0.02 = 0.0557 s).
+sed -e 's/step_s: .*/step_s: 10/' -e 's/rate_hz: .*/rate_hz: 0.01/' \
+  "$SRC/examples/aerosonde/doublet_in_turbulence.yaml" >"$TMP/huge_step.yaml"
+run_cmd "$TMP/out.txt" "$TMP/err.txt" "$UAVDYN" sim "$TMP/huge_step.yaml" -o "$TMP/huge_step.csv"
+expect_rc 1 "huge step"
+contains "$TMP/err.txt" "simulation.step_s = 10: too large for RK4 with this model" "huge step"
+contains "$TMP/err.txt" "the largest stable step is 0.0557 s" "huge step"
+compgen -G "$TMP/huge_step.csv*" >/dev/null && fail "huge step left an output file"
+# Turbulence with the adaptive integrator: an error at the integrator's line, before the run.
+sed -e 's/integrator: rk4/integrator: dp45/' "$SRC/examples/aerosonde/doublet_in_turbulence.yaml" >"$TMP/dp45_turb.yaml"
+run_cmd "$TMP/out.txt" "$TMP/err.txt" "$UAVDYN" sim "$TMP/dp45_turb.yaml" -o "$TMP/dp45_turb.csv"
+expect_rc 1 "turbulence with dp45"
+grep -qE "^error: $TMP/dp45_turb.yaml:[0-9]+: simulation.integrator = dp45: turbulence needs the fixed-step rk4" \
+  "$TMP/err.txt" || { cat "$TMP/err.txt" >&2; fail "turbulence with dp45: no file:line"; }
 # No output named at all.
 run_cmd "$TMP/out.txt" "$TMP/err.txt" "$UAVDYN" sim "$base"
 expect_rc 2 "no output"

@@ -202,5 +202,33 @@ TEST(TrimFailure, EachReasonInWords) {
   expect_failure(m, TrimSpec::steady(15.0), "elevator saturated at its lower limit -30 deg");
 }
 
+// A residual that is NaN is no residual of 0 (std::max skips a NaN): at an airspeed of 1e300 m/s
+// the dynamic pressure overflows and every acceleration is NaN (issue 13, class 3).
+TEST(TrimFailure, NonFiniteResidualsNeverConverge) {
+  const Model m = test::book_model("aerosonde");
+  const TrimResult r = trim(m, TrimSpec::steady(1e300));
+  EXPECT_FALSE(r.converged);
+  EXPECT_TRUE(std::isnan(r.residual_norm)) << r.residual_norm;
+  EXPECT_EQ(r.message.rfind("the model gives non-finite numbers at this flight condition (", 0), 0U) << r.message;
+}
+
+// US 1976 is defined from -5 km to 86 km; below -5 km its layer is extrapolated, the air is denser
+// and a trim would converge there: it is reported as a failure, with the height (issue 13).
+TEST(TrimFailure, OutsideTheAtmospheresRangeIsNoTrim) {
+  FlightSetup us1976;  // no density: the US 1976 standard atmosphere
+  us1976.gravity = test::kBookGravity;
+  const Model m = test::book_model("aerosonde", us1976);
+  TrimSpec inside = TrimSpec::steady(25.0);
+  inside.altitude = -4000.0;
+  EXPECT_TRUE(trim(m, inside).converged);
+  TrimSpec below = inside;
+  below.altitude = -6000.0;
+  const TrimResult r = trim(m, below);
+  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.message.rfind("h = -6000.0 m is outside the atmosphere model's valid range", 0), 0U) << r.message;
+  below.altitude = 90000.0;
+  EXPECT_FALSE(trim(m, below).converged);
+}
+
 }  // namespace
 }  // namespace uavdyn
