@@ -3,10 +3,11 @@
 
 #include "uavdyn/analysis/trim.hpp"
 
-#include <limits>
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <limits>
 #include <string>
 #include <unsupported/Eigen/NonLinearOptimization>
 #include <vector>
@@ -64,6 +65,48 @@ void validate(const TrimSpec& spec) {
   }
   if (!std::isfinite(spec.altitude) || !std::isfinite(spec.heading)) {
     throw ConfigError("trim: altitude_m and heading_rad must be finite");
+  }
+}
+
+/// The airframe's actuator limits in words: "elevator -30 .. 30 deg, ..., throttle 0 .. 1".
+std::string limits_in_words(const ControlSystemParams& p) {
+  const std::vector<std::string> names = surface_names(p.mixer);
+  std::string out;
+  for (std::size_t i = 0; i < p.actuators.size() && i < names.size(); ++i) {
+    const ActuatorParams& a = p.actuators[i];
+    const bool throttle = i + 1 == p.actuators.size();
+    const double k = throttle ? 1.0 : kDegPerRad;
+    if (a.min > -1e299 || a.max < 1e299) {
+      out += fmt::format("{}{} {:.4g} .. {:.4g}{}", out.empty() ? "" : ", ", names[i], a.min * k, a.max * k,
+                         throttle ? "" : " deg");
+    }
+  }
+  return out;
+}
+
+/// A control held at a value that the airframe's actuators cannot reach would be flown at the
+/// limit while the trim reports the value held: refused before solving (issue 13).
+void check_fixed_controls(const Model& model, const TrimSpec& spec) {
+  for (TrimVariable v : kControlVariables) {
+    if (spec.is_free(v)) {
+      continue;
+    }
+    TrimValues values{};
+    values[static_cast<std::size_t>(v)] = spec.get(v);
+    const Controls u = internal::trim_controls(values);
+    StateVector x = StateVector::Zero(model.state_count());
+    model.control_system().init_states(u, x);
+    const double flown = internal::deflection_of(model.control_system().calc_deflections(x, u), v);
+    const double held = spec.get(v);
+    if (std::abs(flown - held) > 1e-12 * std::max(1.0, std::abs(held))) {
+      const bool throttle = v == TrimVariable::throttle;
+      throw ConfigError(fmt::format(
+          "trim: {} = {:.6g}{}: beyond the airframe's limits (the actuators limit it to {:.6g}{}; limits: {}): a "
+          "held control must be within them",
+          trim_variable_name(v), held, throttle ? "" : fmt::format(" ({:.4g} deg)", held * kDegPerRad),
+          throttle ? flown : flown * kDegPerRad, throttle ? "" : " deg",
+          limits_in_words(model.control_system().params())));
+    }
   }
 }
 
@@ -200,6 +243,7 @@ std::vector<std::string> residual_names(const Model& model) {
 TrimResult trim(const Model& model, const TrimSpec& requested, const TrimOptions& options) {
   validate(requested);
   const TrimSpec spec = adapt_to_airframe(model, requested);
+  check_fixed_controls(model, spec);
   const TrimProblem problem(model, spec);
   LmFunctor functor{problem};
   Eigen::LevenbergMarquardt<LmFunctor> lm(functor);

@@ -212,6 +212,35 @@ TEST(TrimFailure, NonFiniteResidualsNeverConverge) {
   EXPECT_EQ(r.message.rfind("the model gives non-finite numbers at this flight condition (", 0), 0U) << r.message;
 }
 
+// A control held beyond the airframe's limits would be flown at the limit while the trim reported
+// the value held ("converged" at throttle 2 with the thrust of throttle 1): refused, naming the limit.
+TEST(TrimFailure, HeldControlsBeyondTheLimitsAreRefused) {
+  const Model m = test::book_model("aerosonde");
+  const auto error_of = [&](TrimVariable v, double value) {
+    TrimSpec spec = TrimSpec::steady(25.0);
+    spec.hold(v, value);
+    spec.release(TrimVariable::gamma, 0.0);
+    try {
+      (void)trim(m, spec);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(error_of(TrimVariable::throttle, 2.0).rfind("trim: throttle = 2: beyond the airframe's limits (the "
+                                                        "actuators limit it to 1; limits: elevator -30 .. 30 deg",
+                                                        0),
+            0U);
+  EXPECT_NE(error_of(TrimVariable::throttle, -0.1).find("limit it to 0;"), std::string::npos);
+  EXPECT_NE(error_of(TrimVariable::elevator, 0.6).find("elevator_rad = 0.6 (34.38 deg): beyond the airframe's limits"),
+            std::string::npos);
+  // Within the limits the trim is solved as before (the climb at 80 % throttle).
+  TrimSpec within = TrimSpec::steady(25.0);
+  within.hold(TrimVariable::throttle, 0.8);
+  within.release(TrimVariable::gamma, 0.0);
+  EXPECT_TRUE(trim(m, within).converged);
+}
+
 // US 1976 is defined from -5 km to 86 km; below -5 km its layer is extrapolated, the air is denser
 // and a trim would converge there: it is reported as a failure, with the height (issue 13).
 TEST(TrimFailure, OutsideTheAtmospheresRangeIsNoTrim) {
