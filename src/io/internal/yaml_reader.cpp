@@ -5,9 +5,11 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <system_error>
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include "io/internal/suggest.hpp"
 #include "uavdyn/core/printable.hpp"
@@ -28,10 +30,48 @@ YAML::Node load_yaml_file(const std::string& path) {
   return parse_yaml_text(read_input_file(path), path);
 }
 
+namespace {
+
+/// Receives a document's events and drops them: for counting documents.
+class DroppingHandler final : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+/// The number of documents in `text`, counted with yaml-cpp's event parser and stopped at `cap`.
+/// yaml-cpp 0.7's LoadAll loops for ever on a text that starts with a flow indicator outside a
+/// flow collection (",a", "!x,"): its parser returns an empty document without consuming the token,
+/// again and again (found by fuzzing). The count stops at the cap instead.
+int count_documents(const std::string& text, int cap) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DroppingHandler handler;
+  int n = 0;
+  while (n < cap && parser.HandleNextDocument(handler)) {
+    ++n;
+  }
+  return n;
+}
+
+}  // namespace
+
 YAML::Node parse_yaml_text(const std::string& text, const std::string& path) {
-  std::vector<YAML::Node> documents;
+  constexpr int kDocumentCap = 1000;  // no configuration file holds this many documents
+  int documents = 0;
+  YAML::Node root(YAML::NodeType::Null);
   try {
-    documents = YAML::LoadAll(text);
+    documents = count_documents(text, kDocumentCap);
+    if (documents == 1) {
+      root = YAML::Load(text);
+    }
   } catch (const YAML::DeepRecursion& e) {
     throw_config_error(path, e.mark.is_null() ? 0 : e.mark.line + 1,
                        "malformed YAML: nested too deeply (lists or mappings inside each other more than the "
@@ -40,14 +80,15 @@ YAML::Node parse_yaml_text(const std::string& text, const std::string& path) {
     throw_config_error(path, e.mark.is_null() ? 0 : e.mark.line + 1,
                        fmt::format("malformed YAML: {}", printable(e.msg, 200)));
   }
-  if (documents.empty()) {
-    return YAML::Node(YAML::NodeType::Null);
+  if (documents >= kDocumentCap) {
+    throw_config_error(path, 1,
+                       "malformed YAML: the parser makes no progress (a ',' or another flow indicator outside a "
+                       "[list] or {mapping}?)");
   }
-  if (documents.size() > 1) {
-    throw_config_error(path, 0, fmt::format("holds {} YAML documents (separated by ---): expected one",
-                                            documents.size()));
+  if (documents > 1) {
+    throw_config_error(path, 0, fmt::format("holds {} YAML documents (separated by ---): expected one", documents));
   }
-  return documents.front();
+  return root;
 }
 
 // ------------------------------------------------------------------------------------------------

@@ -81,6 +81,16 @@ TEST(HostileYaml, TooDeepANestingIsNamedNotBadFile) {
   EXPECT_NE(error_of(block).find("nested too deeply"), std::string::npos);
 }
 
+// yaml-cpp 0.7's LoadAll loops for ever on a text that starts with a flow indicator outside a flow
+// collection (found by fuzz_scenario: ",!foe\xe8shcicl"). These texts must fail, and at once.
+TEST(HostileYaml, TextsThatHangYamlCppsLoadAllFailAtOnce) {
+  for (const std::string text : {",a", ",!foe\xe8shcicl", "!a,", ", !a", ",{", ",]"}) {
+    const std::string msg = error_of(text);
+    EXPECT_NE(msg.find("s.yaml:1: malformed YAML"), std::string::npos) << printable(text) << ": " << msg;
+  }
+  EXPECT_EQ(error_of("a: 1\n---\nb: 2\n---\nc: 3\n"), "s.yaml: holds 3 YAML documents (separated by ---): expected one");
+}
+
 TEST(HostileYaml, BinaryBytesAreEscapedInMessages) {
   const std::string key_msg = error_of(kGood + "\x1b[31mred\x07: 1\n");
   EXPECT_NE(key_msg.find("unknown key '\\x1b[31mred\\x07'"), std::string::npos) << key_msg;
