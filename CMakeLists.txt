@@ -12,6 +12,7 @@ option(UAVDYN_BUILD_TESTS "Build the tests" ON)
 option(UAVDYN_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(UAVDYN_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(UAVDYN_BUILD_PYTHON "Build the Python package (pybind11 module uavdyn._uavdyn)" ON)
+option(UAVDYN_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (clang only; preset fuzz)" OFF)
 
 include(GNUInstallDirs)
 include(cmake/uavdyn_warnings.cmake)
@@ -23,6 +24,10 @@ find_package(CLI11 REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(apps/uavdyn)
+# The fuzz targets' entry functions: the fuzzers and the regression test of the suite call them.
+if(UAVDYN_BUILD_TESTS OR UAVDYN_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 
 if(UAVDYN_BUILD_TESTS)
   enable_testing()

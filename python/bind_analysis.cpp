@@ -26,9 +26,13 @@
 #include "uavdyn/analysis/transfer_functions.hpp"
 #include "uavdyn/analysis/trim.hpp"
 #include "uavdyn/core/error.hpp"
+#include "uavdyn/core/validate.hpp"
+#include "uavdyn/dynamics/state.hpp"
+#include "uavdyn/dynamics/validate_controls.hpp"
 #include "uavdyn/io/flight_setup.hpp"
 #include "uavdyn/io/scenario.hpp"
 #include "uavdyn/math/types.hpp"
+#include "uavdyn/math/validate_rotation.hpp"
 
 namespace uavdyn::python {
 
@@ -140,6 +144,9 @@ py::array_t<double> matrix_array(const Eigen::MatrixXd& M) {
   return a;
 }
 
+/// The state vector of `model` from a (n,) array: n = model.state_count(), every entry finite
+/// ("state[4] (v_mps) = nan: must be finite"), the attitude quaternion a unit quaternion within
+/// kUnitQuaternionTolerance (math/validate_rotation.hpp); otherwise ConfigError.
 StateVector state_of(const Model& model, const Array& state) {
   const py::ssize_t n = rows_of(state, "state");
   if (n != model.state_count()) {
@@ -147,8 +154,26 @@ StateVector state_of(const Model& model, const Array& state) {
   }
   StateVector x(n);
   std::copy(state.data(), state.data() + n, x.data());
+  for (py::ssize_t i = 0; i < n; ++i) {
+    if (!std::isfinite(x[i])) {
+      throw ConfigError(fmt::format("state[{}] ({}) = {}: must be finite", i,
+                                    model.state_names()[static_cast<std::size_t>(i)], x[i]));
+    }
+  }
+  const Vec4 q = x.segment<4>(StateIndex::kQuaternion);
+  if (const auto rule = check_unit_quaternion(q)) {
+    throw ConfigError(fmt::format("state[{}..{}] (qw, qx, qy, qz) = {}: {}", StateIndex::kQuaternion,
+                                  StateIndex::kQuaternion + 3, format_quaternion(q), *rule));
+  }
   return x;
 }
+
+/// Largest tolerance of a trim (m/s^2, rad/s^2): a tenth of g. Beyond it "converged" would not mean
+/// trimmed (the aircraft would accelerate visibly), so a larger value is a mistyped number.
+constexpr double kMaxTrimTolerance = 1.0;
+/// Most Levenberg-Marquardt iterations of a trim: a trim converges in tens; 10^6 is hours of
+/// solving, and more is a mistyped number.
+constexpr int kMaxTrimIterations = 1'000'000;
 
 py::object number_or_none(double x) { return std::isfinite(x) ? py::object(py::float_(x)) : py::object(py::none()); }
 
@@ -159,8 +184,12 @@ TrimOutcome run_trim(const ModelPtr& model, double airspeed_mps, double gamma_de
   if (!(std::isfinite(tolerance) && tolerance > 0.0)) {
     throw ConfigError(fmt::format("tolerance = {}: must be finite and > 0", tolerance));
   }
-  if (!(max_iterations >= 1)) {
-    throw ConfigError(fmt::format("max_iterations = {}: must be >= 1", max_iterations));
+  if (!(tolerance <= kMaxTrimTolerance)) {
+    throw ConfigError(fmt::format("tolerance = {}: must be <= {} (m/s^2, rad/s^2: a looser trim is not a trim)",
+                                  tolerance, kMaxTrimTolerance));
+  }
+  if (!(max_iterations >= 1 && max_iterations <= kMaxTrimIterations)) {
+    throw ConfigError(fmt::format("max_iterations = {}: must be in [1, {}]", max_iterations, kMaxTrimIterations));
   }
   // As make_trim_spec of the CLI: the steady trim, then the holds, then the releases.
   TrimSpec spec = TrimSpec::steady(airspeed_mps, gamma_deg * kRadPerDeg, radius_m, hold_of(hold));
@@ -305,6 +334,8 @@ void bind_analysis(py::module_& m) {
           "calc_derivative",
           [](const Model& mo, const Array& state, const Controls& controls, double t_s) {
             const StateVector x = state_of(mo, state);
+            validate_controls(controls, "controls");
+            require_finite(t_s, "t_s");
             StateVector xdot(x.size());
             mo.calc_derivative(t_s, x, controls, xdot);
             return vector_array(xdot.data(), xdot.size());
@@ -312,7 +343,8 @@ void bind_analysis(py::module_& m) {
           py::arg("state"), py::arg("controls"), py::kw_only(), py::arg("t_s") = 0.0,
           "dx/dt at (t_s (s), state) with the commands `controls`, without turbulence noise: a new (n,) "
           "array in the layout of state_names (m/s, m/s^2, rad/s^2, ...). Raises ConfigError for a state "
-          "of the wrong size.")
+          "of the wrong size, a NaN or infinite entry, an attitude quaternion that is not unit within 1e-6, "
+          "controls that are not finite or a throttle outside [0, 1], or a t_s that is not finite.")
       .def("__repr__", [](const Model& mo) {
         return fmt::format("Model(state_count={}, earth_model='{}')", mo.state_count(),
                            mo.environment().earth.kind == EarthKind::flat ? "flat" : "ellipsoidal");
@@ -404,7 +436,8 @@ void bind_analysis(py::module_& m) {
         py::arg("free"), py::arg("tolerance"), py::arg("max_iterations"),
         "The trim of `model` (uavdyn::trim): TrimSpec::steady(airspeed_mps (m/s), gamma_deg (deg), radius_m "
         "(m), hold), at altitude_m (m) and heading_deg (deg), then each (name, value) of fix held and each "
-        "(name, guess or None) of free released, as `uavdyn trim --fix/--free` do. Use uavdyn.trim.");
+        "(name, guess or None) of free released, as `uavdyn trim --fix/--free` do; tolerance in (0, 1], "
+        "max_iterations in [1, 1e6]. Use uavdyn.trim.");
 
   // ---- linearization --------------------------------------------------------------------------
   py::class_<LinearModel>(m, "LinearModel",
@@ -439,11 +472,13 @@ void bind_analysis(py::module_& m) {
         options.form = form_of(form);
         options.outputs = outputs;
         const StateVector x = state_of(model, state);
+        validate_controls(controls, "controls");
         py::gil_scoped_release nogil;
         return linearize(model, x, controls, options);
       },
       py::arg("model"), py::arg("state"), py::arg("controls"), py::kw_only(), py::arg("form"), py::arg("outputs"),
-      "uavdyn::linearize at (state, controls), form 'quaternion' or 'euler'. Use uavdyn.linearize.");
+      "uavdyn::linearize at (state, controls), form 'quaternion' or 'euler'; the state and controls "
+      "checked as in Model.calc_derivative. Use uavdyn.linearize.");
   m.def("longitudinal", &longitudinal, py::arg("euler_form"),
         "The book's longitudinal model from an Euler-form LinearModel (linearize(..., form='euler')): "
         "states [u_mps, w_mps, q_radps, pitch_rad, h_m], inputs [elevator_rad, throttle]; the extra states "

@@ -1,7 +1,9 @@
 // core: the exceptions, and the NumPy helpers of bindings.hpp.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <memory>
+#include <string>
 #include <utility>
 
 #include "bindings.hpp"
@@ -40,6 +42,34 @@ py::ssize_t rows_of(const Array& a, const char* name, std::initializer_list<py::
 void require_rows(const Array& a, const char* name, py::ssize_t n, const char* first) {
   if (a.shape(0) != n) {
     throw py::value_error(fmt::format("{} has {} rows, {} has {}", name, a.shape(0), first, n));
+  }
+}
+
+std::string row_name(const char* name, py::ssize_t i, py::ssize_t n) {
+  return n == 1 ? std::string(name) : fmt::format("{}[{}]", name, i);
+}
+
+void throw_bad_row(const char* name, py::ssize_t i, py::ssize_t n, const std::string& value, const std::string& rule) {
+  throw ConfigError(fmt::format("{} = {}: {}", row_name(name, i, n), value, rule));
+}
+
+void require_finite_rows(const Array& a, const char* name) {
+  const py::ssize_t n = a.ndim() == 0 ? 1 : a.shape(0);
+  const py::ssize_t width = n == 0 ? 0 : a.size() / n;
+  const double* p = a.data();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    for (py::ssize_t k = 0; k < width; ++k) {
+      if (!std::isfinite(p[i * width + k])) {
+        std::string value = width == 1 || a.ndim() == 1 ? fmt::format("{}", p[i * width]) : "[";
+        if (!(width == 1 || a.ndim() == 1)) {
+          for (py::ssize_t j = 0; j < width; ++j) {
+            value += fmt::format("{}{}", j ? ", " : "", p[i * width + j]);
+          }
+          value += "]";
+        }
+        throw_bad_row(name, i, n, value, "must be finite");
+      }
+    }
   }
 }
 

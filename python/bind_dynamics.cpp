@@ -1,11 +1,18 @@
 // dynamics: the value types a control loop reads and writes: Controls, EulerAngles, AirData and
-// the FlightCondition of a state. Members keep their C++ names plus a unit suffix.
+// the FlightCondition of a state. Members keep their C++ names plus a unit suffix. Controls and
+// EulerAngles check every value on construction and on assignment (validate_controls.hpp,
+// validate_rotation.hpp), so that a NaN command or angle is an error where it is written.
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "bindings.hpp"
+#include "uavdyn/core/error.hpp"
 #include "uavdyn/dynamics/controls.hpp"
 #include "uavdyn/dynamics/flight_condition.hpp"
+#include "uavdyn/dynamics/validate_controls.hpp"
 #include "uavdyn/math/euler.hpp"
+#include "uavdyn/math/validate_rotation.hpp"
 
 namespace uavdyn::python {
 
@@ -31,24 +38,60 @@ py::array_t<double> mat3(const Mat3& R) {
   return a;
 }
 
+/// `v` when it is a good command for Controls.<name> (validate_controls.hpp); else ConfigError
+/// "Controls.throttle = 2: must be finite and in [0, 1]".
+double checked_command(double v, const char* name, bool throttle) {
+  if (const auto rule = throttle ? check_throttle_command(v) : check_surface_command(v)) {
+    throw ConfigError(fmt::format("Controls.{} = {}: {}", name, v, *rule));
+  }
+  return v;
+}
+
+/// `v` when it is a good EulerAngles.<name> (finite; a pitch in [-pi/2, pi/2]); else ConfigError.
+double checked_angle(double v, const char* name, bool pitch) {
+  if (pitch) {
+    if (const auto rule = check_pitch_rad(v)) {
+      throw ConfigError(fmt::format("EulerAngles.{} = {}: {}", name, v, *rule));
+    }
+  } else if (!std::isfinite(v)) {
+    throw ConfigError(fmt::format("EulerAngles.{} = {}: must be finite", name, v));
+  }
+  return v;
+}
+
 }  // namespace
 
 void bind_dynamics(py::module_& m) {
   py::class_<Controls>(m, "Controls",
                        "Control commands held by the simulation (uavdyn::Controls). Deflections in rad "
                        "(trailing edge down positive for elevator and flaps; Beard & McLain's signs for "
-                       "aileron and rudder), throttle 0..1.")
+                       "aileron and rudder), throttle 0..1. Every command must be finite and the throttle in "
+                       "[0, 1] (the scenario reader's rule for controls.throttle): ConfigError otherwise, on "
+                       "construction and on assignment. A surface command beyond its actuator's limits is "
+                       "saturated there by the model's control system.")
       .def(py::init([](double elevator, double aileron, double rudder, double throttle, double flaps) {
-             return Controls{elevator, aileron, rudder, throttle, flaps};
+             const Controls u{elevator, aileron, rudder, throttle, flaps};
+             validate_controls(u, "Controls");
+             return u;
            }),
            py::kw_only(), py::arg("elevator_rad") = 0.0, py::arg("aileron_rad") = 0.0, py::arg("rudder_rad") = 0.0,
            py::arg("throttle") = 0.0, py::arg("flaps_rad") = 0.0,
            "Controls(*, elevator_rad=0, aileron_rad=0, rudder_rad=0, throttle=0, flaps_rad=0)")
-      .def_readwrite("elevator_rad", &Controls::elevator, "elevator deflection (rad)")
-      .def_readwrite("aileron_rad", &Controls::aileron, "aileron deflection (rad)")
-      .def_readwrite("rudder_rad", &Controls::rudder, "rudder deflection (rad)")
-      .def_readwrite("throttle", &Controls::throttle, "throttle (0..1)")
-      .def_readwrite("flaps_rad", &Controls::flaps, "flap deflection (rad)")
+      .def_property("elevator_rad", [](const Controls& u) { return u.elevator; },
+                    [](Controls& u, double v) { u.elevator = checked_command(v, "elevator_rad", false); },
+                    "elevator deflection (rad), finite")
+      .def_property("aileron_rad", [](const Controls& u) { return u.aileron; },
+                    [](Controls& u, double v) { u.aileron = checked_command(v, "aileron_rad", false); },
+                    "aileron deflection (rad), finite")
+      .def_property("rudder_rad", [](const Controls& u) { return u.rudder; },
+                    [](Controls& u, double v) { u.rudder = checked_command(v, "rudder_rad", false); },
+                    "rudder deflection (rad), finite")
+      .def_property("throttle", [](const Controls& u) { return u.throttle; },
+                    [](Controls& u, double v) { u.throttle = checked_command(v, "throttle", true); },
+                    "throttle (0..1)")
+      .def_property("flaps_rad", [](const Controls& u) { return u.flaps; },
+                    [](Controls& u, double v) { u.flaps = checked_command(v, "flaps_rad", false); },
+                    "flap deflection (rad), finite")
       .def("__eq__",
            [](const Controls& a, const Controls& b) {
              return a.elevator == b.elevator && a.aileron == b.aileron && a.rudder == b.rudder &&
@@ -74,12 +117,24 @@ void bind_dynamics(py::module_& m) {
                            d.elevator, d.aileron, d.rudder, d.throttle, d.flaps);
       });
 
-  py::class_<EulerAngles>(m, "EulerAngles", "3-2-1 Euler angles of B relative to the local NED (rad).")
-      .def(py::init([](double roll, double pitch, double yaw) { return EulerAngles{roll, pitch, yaw}; }),
+  py::class_<EulerAngles>(m, "EulerAngles",
+                          "3-2-1 Euler angles of B relative to the local NED (rad): roll and yaw finite, pitch "
+                          "finite and in [-pi/2, pi/2] (ConfigError otherwise, on construction and on "
+                          "assignment).")
+      .def(py::init([](double roll, double pitch, double yaw) {
+             return EulerAngles{checked_angle(roll, "roll_rad", false), checked_angle(pitch, "pitch_rad", true),
+                                checked_angle(yaw, "yaw_rad", false)};
+           }),
            py::kw_only(), py::arg("roll_rad") = 0.0, py::arg("pitch_rad") = 0.0, py::arg("yaw_rad") = 0.0)
-      .def_readwrite("roll_rad", &EulerAngles::roll, "roll, about the final x axis (rad)")
-      .def_readwrite("pitch_rad", &EulerAngles::pitch, "pitch, about the intermediate y axis (rad)")
-      .def_readwrite("yaw_rad", &EulerAngles::yaw, "yaw, about the NED z axis (rad)")
+      .def_property("roll_rad", [](const EulerAngles& e) { return e.roll; },
+                    [](EulerAngles& e, double v) { e.roll = checked_angle(v, "roll_rad", false); },
+                    "roll, about the final x axis (rad)")
+      .def_property("pitch_rad", [](const EulerAngles& e) { return e.pitch; },
+                    [](EulerAngles& e, double v) { e.pitch = checked_angle(v, "pitch_rad", true); },
+                    "pitch, about the intermediate y axis (rad), in [-pi/2, pi/2]")
+      .def_property("yaw_rad", [](const EulerAngles& e) { return e.yaw; },
+                    [](EulerAngles& e, double v) { e.yaw = checked_angle(v, "yaw_rad", false); },
+                    "yaw, about the NED z axis (rad)")
       .def("__repr__", [](const EulerAngles& e) {
         return fmt::format("EulerAngles(roll_rad={}, pitch_rad={}, yaw_rad={})", e.roll, e.pitch, e.yaw);
       });

@@ -1,10 +1,12 @@
-// io: scenarios from YAML files and text (uavdyn/io/scenario.hpp, scenario_text.hpp).
+// io: scenarios from YAML files and text (uavdyn/io/scenario.hpp, scenario_text.hpp) and CSV logs
+// read back (uavdyn/io/csv_log_reader.hpp).
 #include <pybind11/stl/filesystem.h>
 
 #include <filesystem>
 #include <fmt/format.h>
 
 #include "bindings.hpp"
+#include "uavdyn/io/csv_log_reader.hpp"
 #include "uavdyn/io/scenario.hpp"
 #include "uavdyn/io/scenario_text.hpp"
 
@@ -71,6 +73,26 @@ void bind_io(py::module_& m) {
         "Reads and validates a scenario from YAML text; `name` stands for the file name in messages "
         "and in Scenario.file, and a `vehicle:` file name is relative to its folder. Raises "
         "ConfigError 'name:line: key = value: rule', the line counted in `text`.");
+  m.def(
+      "_read_csv_log",
+      [](const std::filesystem::path& path) {
+        CsvLog log;
+        {
+          py::gil_scoped_release unlocked;  // a long log takes a while to parse
+          log = read_csv_log(path.string());
+        }
+        const auto rows = static_cast<py::ssize_t>(log.rows);
+        const auto columns = static_cast<py::ssize_t>(log.column_names.size());
+        py::list names;
+        for (const std::string& name : log.column_names) {
+          names.append(name);
+        }
+        return py::make_tuple(names, array_owning(std::move(log.values), {rows, columns}), log.reason, log.message);
+      },
+      py::arg("path"),
+      "Reads a CSV log of uavdyn sim (uavdyn::read_csv_log): (column_names, data of shape (rows, "
+      "columns), reason, message). Raises ConfigError 'path:line: reason' (also 'path: file not "
+      "found'). uavdyn.read_csv_log wraps it.");
 }
 
 }  // namespace uavdyn::python

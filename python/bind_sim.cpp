@@ -6,13 +6,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "bindings.hpp"
+#include "uavdyn/analysis/step_stability.hpp"
 #include "uavdyn/core/error.hpp"
+#include "uavdyn/core/limits.hpp"
+#include "uavdyn/dynamics/validate_controls.hpp"
 #include "uavdyn/io/scenario.hpp"
 #include "uavdyn/io/scenario_start.hpp"
 #include "uavdyn/sim/control_timeline.hpp"
@@ -59,6 +63,9 @@ py::list names_list(const std::vector<std::string>& names) {
 
 /// simulate() of a scenario: the log as one (samples, columns) array and the outcome.
 py::dict simulate_scenario(const Scenario& scenario, const py::object& controls) {
+  // Python may have changed scenario.simulation since it was loaded: its own rules first, so that a
+  // NaN step is "must be finite" rather than a failed stability check of make_scenario_start.
+  scenario.simulation.validate();
   const Model model = build_model(scenario);
   const LogOptions log_options{scenario.component_forces};  // key output.component_forces
   const std::vector<std::string> columns = log_column_names(model, log_options);
@@ -87,6 +94,7 @@ py::dict simulate_scenario(const Scenario& scenario, const py::object& controls)
     result = simulate(model, x0, scenario.simulation, timeline, sink);
   } else if (py::isinstance<Controls>(controls)) {
     const Controls u = controls.cast<Controls>();
+    validate_controls(u, "controls");
     const StateVector x0 = initial_state(u);
     py::gil_scoped_release nogil;
     result = simulate(model, x0, scenario.simulation, [u](double) { return u; }, sink);
@@ -101,7 +109,13 @@ py::dict simulate_scenario(const Scenario& scenario, const py::object& controls)
         throw py::type_error(fmt::format("controls(t_s) must return a uavdyn.Controls, got {}",
                                          py::str(py::type::of(u)).cast<std::string>()));
       }
-      return u.cast<Controls>();
+      const Controls c = u.cast<Controls>();
+      try {
+        validate_controls(c, "controls(t_s)");
+      } catch (const ConfigError& e) {
+        throw ConfigError(fmt::format("{} (returned for t_s = {})", e.what(), t));
+      }
+      return c;
     };
     const StateVector x0 = initial_state(schedule(0.0));
     result = simulate(model, x0, scenario.simulation, schedule, sink);
@@ -117,19 +131,35 @@ py::dict simulate_scenario(const Scenario& scenario, const py::object& controls)
   return out;
 }
 
+/// The rule of make_scenario_start (uavdyn/io/scenario_start.hpp) for the stepper's own step: a
+/// step at which a decaying mode of the model at x0 would grow is an error, not a run that
+/// "completes" with an absurd state (check_rk4_step, uavdyn/analysis/step_stability.hpp).
+void require_stable_step(const Model& model, const StateVector& x0, const Controls& u0, double h) {
+  const Rk4StepCheck check = check_rk4_step(model, x0, u0, h);
+  if (check.stable) {
+    return;
+  }
+  const std::complex<double> l = check.eigenvalue;
+  throw ConfigError(fmt::format(
+      "stepper.step_s = {}: too large for RK4 with this model: its mode of eigenvalue {:.4g}{:+.4g}i 1/s (time "
+      "constant {:.3g} s) would grow at this step instead of decaying; the largest stable step is {:.3g} s",
+      h, l.real(), l.imag(), 1.0 / std::abs(l), check.largest_stable_step));
+}
+
 /// A Stepper with the Model it flies (built from a scenario) and an optional log.
 class ScenarioStepper {
  public:
   /// Starts with the scenario's commands at t = 0 (key `controls`), the actuators settled at them.
   ScenarioStepper(const Scenario& scenario, std::optional<double> step_s)
       : model_(std::make_unique<const Model>(build_model(scenario))),
-        start_(make_scenario_start(scenario, *model_)),
-        u0_(ControlTimeline(start_.controls).at(0.0)),
+        start_(make_unchecked_start(scenario, *model_)),  // the step checked below is step_s
+        u0_(first_commands(start_.controls)),
         x0_(start_.state),
         stepper_(*model_, x0_, settings_of(scenario.simulation, step_s)),
         log_options_{scenario.component_forces},
         columns_(log_column_names(*model_, log_options_)),
         state_names_(model_->state_names()) {
+    require_stable_step(*model_, x0_, u0_, stepper_.settings().step);
     stepper_.set_controls(u0_);
     stepper_.reset(x0_);  // the flight condition with those controls
   }
@@ -146,6 +176,10 @@ class ScenarioStepper {
   bool step(long n) {
     if (n < 1) {
       throw py::value_error(fmt::format("n = {}: must be >= 1", n));
+    }
+    if (static_cast<double>(n) > kMaxRunSteps) {
+      throw py::value_error(fmt::format("n = {}: must be <= {} (the most steps of one run, core/limits.hpp)", n,
+                                        kMaxRunSteps));
     }
     if (n == 1) {
       return stepper_.step();
@@ -174,6 +208,15 @@ class ScenarioStepper {
   const std::vector<std::string>& state_names() const { return state_names_; }
 
  private:
+  /// The scenario's commands at t = 0, with the throttle limited to [0, 1]: the timeline's events may
+  /// push it past its range, which the throttle actuator (limits within [0, 1]) saturates in `uavdyn
+  /// sim`; set_controls() rejects such a throttle, so it is limited here first, with the same effect.
+  static Controls first_commands(const ControlTimelineParams& timeline) {
+    Controls u = ControlTimeline(timeline).at(0.0);
+    u.throttle = std::clamp(u.throttle, 0.0, 1.0);
+    return u;
+  }
+
   static StepperSettings settings_of(const SimSettings& sim, std::optional<double> step_s) {
     StepperSettings s = StepperSettings::from(sim);
     if (step_s) {
@@ -244,7 +287,8 @@ void bind_sim_settings(py::module_& m) {
 void bind_sim(py::module_& m) {
   m.def("_simulate", &simulate_scenario, py::arg("scenario"), py::arg("controls") = py::none(),
         "simulate() of a scenario's model from its initial state, with the scenario's commands (key "
-        "`controls`) when controls is None, else a Controls held constant or a function t_s -> Controls. Returns a dict: data (samples, "
+        "`controls`) when controls is None, else a Controls held constant or a function t_s -> Controls (each "
+        "command finite, throttle in [0, 1]: ConfigError otherwise). Returns a dict: data (samples, "
         "columns) float64 array owning the log, columns (names of log_columns.hpp), reason, message, "
         "t_end_s, steps, samples. Use uavdyn.simulate, which wraps it in a SimulationResult.");
   m.def(
@@ -266,19 +310,27 @@ void bind_sim(py::module_& m) {
            "Builds the scenario's model and starts at its initial state at t = 0, holding the scenario's "
            "commands at t = 0 (key `controls`) until set_controls. step_s (s) defaults to "
            "scenario.simulation.step_s; the stop rules are the scenario's (stop.at_ground, stop.min_h_m). "
-           "ConfigError for a bad step.")
+           "ConfigError for a bad step: not finite, <= 0, outside [1e-6, 10] s, or too large for RK4 with "
+           "this model (a decaying mode at the start would grow; uavdyn/analysis/step_stability.hpp).")
       .def("reset", &ScenarioStepper::reset, py::arg("state") = py::none(), py::kw_only(), py::arg("t_s") = 0.0,
            "Restarts at `state` ((n,) array in the layout of state_names; default: the scenario's "
-           "initial state) at time t_s (s); clears the stop and the recorded log; keeps the controls.")
+           "initial state) at time t_s (s); clears the stop and the recorded log; keeps the controls. ConfigError "
+           "(and the run goes on unchanged) for a state of the wrong size, a NaN or infinite entry, an attitude "
+           "quaternion that is not unit within 1e-6, or a t_s that is not finite or beyond 1e9 s; a state "
+           "outside the atmosphere's range stops the run at once (reason 'atmosphere_range').")
       .def("set_controls", [](ScenarioStepper& s, const Controls& u) { s.stepper().set_controls(u); },
-           py::arg("controls"), "Sets the controls held constant over the following steps.")
+           py::arg("controls"),
+           "Sets the controls held constant over the following steps. ConfigError (the controls unchanged) "
+           "unless every command is finite and the throttle in [0, 1]; a surface command beyond its "
+           "actuator's limits is saturated there (flight_condition.deflections shows the effective value).")
       .def_property(
           "controls", [](const ScenarioStepper& s) { return s.stepper().controls(); },
           [](ScenarioStepper& s, const Controls& u) { s.stepper().set_controls(u); },
-          "the controls held over the next steps (a copy: assign a Controls to change them)")
+          "the controls held over the next steps (a copy: assign a Controls to change them; checked as "
+          "set_controls)")
       .def("step", &ScenarioStepper::step, py::arg("n") = 1,
-           "Takes n RK4 steps (fewer if a stop rule ends the run). Returns True while the run goes on, "
-           "False once it has stopped (see reason and message).")
+           "Takes n RK4 steps, 1 <= n <= 1e9 (fewer if a stop rule ends the run). Returns True while the run "
+           "goes on, False once it has stopped (see reason and message).")
       .def("record", &ScenarioStepper::record,
            "Appends the current state to the log as one row of the simulate() columns.")
       .def("_log", &ScenarioStepper::log, "(rows, columns) array of the recorded rows and the column names")

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package that uavdyn needs to build, test and benchmark.
+# Installs every Debian 12 package that uavdyn needs to build, test, benchmark and fuzz.
 # Run as root on a fresh machine; safe to run again.
 set -euo pipefail
 packages=(
@@ -8,6 +8,7 @@ packages=(
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libfmt-dev
   libgeographiclib-dev geographiclib-tools
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev  # the fuzz targets (preset fuzz, docs/fuzzing.md)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -39,7 +39,9 @@ def test_geodetic_to_ecef_shapes_and_dtypes():
 def test_geodetic_to_ecef_rejects_a_latitude_out_of_range_naming_the_row():
     with pytest.raises(uavdyn.ConfigError, match=r"^lat_deg\[1\] = 95: must be in \[-90, 90\]$"):
         uavdyn.geodetic_to_ecef([10.0, 95.0], [0.0, 0.0], [0.0, 0.0])
-    assert np.isnan(uavdyn.geodetic_to_ecef(np.nan, 0.0, 0.0)).all()  # NaN passes through
+    # NaN is an error, as in the CLI's geo2ecef (it used to pass through as NaN results).
+    with pytest.raises(uavdyn.ConfigError, match=r"^lat_deg = nan: must be finite$"):
+        uavdyn.geodetic_to_ecef(np.nan, 0.0, 0.0)
 
 
 def test_shapes_that_do_not_broadcast_are_a_value_error():

@@ -54,8 +54,11 @@ def test_round_trips():
     assert np.allclose(yaw, YAW, atol=1e-9)
     assert np.allclose(uavdyn.quaternion_to_dcm(q), uavdyn.euler_to_dcm(ROLL, PITCH, YAW), atol=1e-15)
     assert np.allclose(uavdyn.dcm_to_quaternion(uavdyn.quaternion_to_dcm(q)), q, atol=1e-15)
-    # A quaternion that is not unit is normalized first.
-    assert np.allclose(uavdyn.quaternion_to_dcm(3.0 * q), uavdyn.quaternion_to_dcm(q), atol=1e-15)
+    # A quaternion within 1e-6 of unit norm is normalized first; one further off is an error
+    # (tests/test_hostile_inputs.py), not silently normalized.
+    assert np.allclose(uavdyn.quaternion_to_dcm((1.0 + 1e-7) * q), uavdyn.quaternion_to_dcm(q), atol=1e-15)
+    with pytest.raises(uavdyn.ConfigError, match=r"must be a unit quaternion.*\(norm 3[.0-9]*\)"):
+        uavdyn.quaternion_to_dcm(3.0 * q)
 
 
 def test_gimbal_lock_puts_the_whole_vertical_rotation_in_yaw():

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import sys
 from pathlib import Path
 from typing import Optional, Sequence
@@ -78,11 +79,22 @@ def _assignments(texts: Sequence[str], option: str, need_value: bool) -> dict[st
     return out
 
 
+def _same_file(out: Path, source: Path) -> bool:
+    """Whether the output would overwrite the input (the same file, through any link)."""
+    try:
+        return out.exists() and source.exists() and os.path.samefile(out, source)
+    except OSError:
+        return False
+
+
 def _modes(args: argparse.Namespace) -> int:
     import uavdyn
     from .plot import save_modes_plot
 
     out = args.output or Path(f"{Path(args.airframe).stem}_modes.png")
+    if _same_file(Path(out), Path(args.airframe)):
+        print(f"error: -o {out} is the airframe file itself: refusing to overwrite an input", file=sys.stderr)
+        return 1
     try:
         model = uavdyn.Model.from_airframe(args.airframe, density_kgpm3=args.density_kgpm3,
                                            gravity_mps2=args.gravity_mps2, wind_ned_mps=args.wind_ned_mps,
@@ -114,6 +126,9 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         from .plot import save_run_plot
 
         out = args.output or args.csv.with_suffix(".png")
+        if _same_file(Path(out), args.csv):
+            print(f"error: -o {out} is the CSV log itself: refusing to overwrite an input", file=sys.stderr)
+            return 1
         try:
             log = read_csv_log(args.csv)
             save_run_plot(log, out, title=args.title, dpi=args.dpi)

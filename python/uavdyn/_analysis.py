@@ -14,6 +14,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _uavdyn
+from ._arrays import as_float, as_int, as_number
 from ._uavdyn import LinearModel, Mode, Model, TransferFunctionCoefficients, TrimResult
 
 #: What trim() and linearize() accept as the model: a Model, a Scenario (its model), or an
@@ -41,7 +42,7 @@ def _free_list(free: Union[None, str, Iterable[str], Mapping[str, Optional[float
     if isinstance(free, str):
         return [(free, None)]
     if isinstance(free, Mapping):
-        return [(str(k), None if v is None else float(v)) for k, v in free.items()]
+        return [(str(k), None if v is None else as_number(v, f"free[{k!r}]")) for k, v in free.items()]
     return [(str(k), None) for k in free]
 
 
@@ -81,8 +82,8 @@ def trim(
             initial guesses (None: the current value), e.g. ``["gamma_deg"]``. Exactly 6
             variables must end up free (by default alpha, the free one of roll and sideslip,
             elevator, aileron, rudder and throttle).
-        tolerance: the largest residual must fall below it (m/s^2, rad/s^2).
-        max_iterations: Levenberg-Marquardt iterations at most.
+        tolerance: the largest residual must fall below it (m/s^2, rad/s^2), in (0, 1].
+        max_iterations: Levenberg-Marquardt iterations at most, in [1, 10^6].
 
     Returns:
         a :class:`TrimResult`. A trim that does not work out is not an exception: ``converged``
@@ -90,13 +91,28 @@ def trim(
 
     Raises:
         ConfigError: a malformed trim: an unknown variable name, not exactly 6 free variables, a
-            non-finite value, airspeed <= 0, radius 0, a bad ``hold``.
+            non-finite value, airspeed <= 0, radius 0 or NaN, a bad ``hold``, a tolerance outside
+            (0, 1], max_iterations outside [1, 10^6].
+        TypeError: None, a boolean or a string where a number is due (naming the argument).
     """
-    fix_list = [(str(k), float(v)) for k, v in (fix or {}).items()]
-    return _uavdyn._trim(as_model(model), airspeed_mps=float(airspeed_mps), gamma_deg=float(gamma_deg),
-                         radius_m=float(radius_m), altitude_m=float(altitude_m), heading_deg=float(heading_deg),
-                         hold=hold, fix=fix_list, free=_free_list(free), tolerance=float(tolerance),
-                         max_iterations=int(max_iterations))
+    if fix is not None and not isinstance(fix, Mapping):
+        raise TypeError(f"fix must be a dict of trim variable names to values, got {type(fix).__name__}")
+    if not isinstance(hold, str):
+        raise TypeError(f"hold must be 'auto', 'roll' or 'sideslip', got {hold!r}")
+    fix_list = [(str(k), as_number(v, f"fix[{k!r}]")) for k, v in (fix or {}).items()]
+    return _uavdyn._trim(as_model(model), airspeed_mps=as_number(airspeed_mps, "airspeed_mps"),
+                         gamma_deg=as_number(gamma_deg, "gamma_deg"), radius_m=as_number(radius_m, "radius_m"),
+                         altitude_m=as_number(altitude_m, "altitude_m"),
+                         heading_deg=as_number(heading_deg, "heading_deg"), hold=hold, fix=fix_list,
+                         free=_free_list(free), tolerance=as_number(tolerance, "tolerance"),
+                         max_iterations=_iterations(max_iterations))
+
+
+def _iterations(value: Any) -> int:
+    n = as_int(value, "max_iterations")
+    if not 1 <= n <= 1_000_000:
+        raise _uavdyn.ConfigError(f"max_iterations = {n}: must be in [1, 1000000]")
+    return n
 
 
 def linearize(
@@ -124,7 +140,10 @@ def linearize(
             h_m, roll_rad, pitch_rad, yaw_rad, p_radps, q_radps, r_radps, or a state name.
 
     Raises:
-        ConfigError: an unknown form or output, a state of the wrong size.
+        ConfigError: an unknown form or output; a state of the wrong size, with a NaN or infinite
+            entry or an attitude quaternion that is not unit within 1e-6; controls that are not
+            finite or a throttle outside [0, 1].
+        TypeError: a state that is not numeric (None, strings), controls that are not Controls.
     """
     if isinstance(at, TrimResult):
         if state is not None or controls is not None:
@@ -133,7 +152,9 @@ def linearize(
     else:
         if state is None or controls is None:
             raise TypeError("linearize(model, state, controls): give the state and the controls (or a TrimResult)")
-        model, x, u = as_model(at), np.asarray(state, dtype=np.float64), controls
+        if not isinstance(controls, _uavdyn.Controls):
+            raise TypeError(f"controls must be a uavdyn.Controls, got {type(controls).__name__}")
+        model, x, u = as_model(at), as_float(state, "state"), controls
     if isinstance(outputs, str):
         outputs = [outputs]
     return _uavdyn._linearize(model, x, u, form=form, outputs=list(outputs))

@@ -15,8 +15,14 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _uavdyn
-from ._arrays import FloatArray, as_float, broadcast_scalars, rows, shaped
+from ._arrays import FloatArray, as_float, as_number, broadcast_scalars, rows, shaped
 from ._rotations import euler_to_dcm, quaternion_to_dcm
+
+
+def _origin(lat_deg: float, lon_deg: float, h_m: float) -> dict[str, float]:
+    """The NED origin's keyword arguments as floats; TypeError naming the one that is not a number."""
+    return {"origin_lat_deg": as_number(lat_deg, "origin_lat_deg"),
+            "origin_lon_deg": as_number(lon_deg, "origin_lon_deg"), "origin_h_m": as_number(h_m, "origin_h_m")}
 
 
 def geodetic_to_ecef(lat_deg: ArrayLike, lon_deg: ArrayLike, h_m: ArrayLike) -> FloatArray:
@@ -32,7 +38,10 @@ def geodetic_to_ecef(lat_deg: ArrayLike, lon_deg: ArrayLike, h_m: ArrayLike) -> 
         Array of shape S + (3,): x, y, z in E (m); (3,) for one point.
 
     Raises:
-        ConfigError: a latitude outside [-90, 90] (NaN gives NaN).
+        ConfigError: (a ValueError) NaN or inf, a latitude outside [-90, 90], a longitude outside
+            [-540, 540] or a height outside [-10000, 1000000] m (the range where the conversions
+            are accurate; the rules of ``uavdyn geo2ecef``), naming the argument and the row.
+        TypeError: None or a value that is not a number.
 
     x = (N + h) cos(lat) cos(lon), y = (N + h) cos(lat) sin(lon), z = (N (1 - e^2) + h) sin(lat),
     N = a / sqrt(1 - e^2 sin^2(lat)) (uavdyn::calc_p_EoP_E; the CLI's ``uavdyn geo2ecef``).
@@ -52,6 +61,12 @@ def ecef_to_geodetic(p_EoP_E_m: ArrayLike) -> tuple[FloatArray, FloatArray, Floa
         [-90, 90] deg, longitude in (-180, 180] deg, height above the ellipsoid (m). Accurate to
         1e-8 m and 1e-12 deg for heights from -10 km to 1000 km (Bowring's method run twice;
         uavdyn::calc_geodetic; the CLI's ``uavdyn ecef2geo``).
+
+    Raises:
+        ConfigError: NaN or inf, or a position whose height is outside [-10000, 1000000] m (the
+            Earth's centre, say), where the result would not be accurate (``uavdyn ecef2geo``'s
+            rule).
+        TypeError: None or a value that is not a number.
     """
     shape, p = rows(p_EoP_E_m, "p_EoP_E_m", (3,))
     lat, lon, h = _uavdyn.ecef_to_geodetic(p)
@@ -78,11 +93,12 @@ def geodetic_to_ned(
         (down along the ellipsoid normal at No) (uavdyn::LocalNed; ``uavdyn geo2ned``).
 
     Raises:
-        ConfigError: a latitude outside [-90, 90] or an origin that is not finite.
+        ConfigError: a position or an origin outside the ranges of :func:`geodetic_to_ecef`, NaN
+            or inf (``uavdyn geo2ned``'s rules).
+        TypeError: None or a value that is not a number.
     """
     shape, (lat, lon, h) = broadcast_scalars(lat_deg=lat_deg, lon_deg=lon_deg, h_m=h_m)
-    p = _uavdyn.geodetic_to_ned(lat, lon, h, origin_lat_deg=float(origin_lat_deg),
-                                origin_lon_deg=float(origin_lon_deg), origin_h_m=float(origin_h_m))
+    p = _uavdyn.geodetic_to_ned(lat, lon, h, **_origin(origin_lat_deg, origin_lon_deg, origin_h_m))
     return p.reshape(shape + (3,))
 
 
@@ -97,10 +113,14 @@ def ned_to_geodetic(
 
     Returns:
         (lat_deg, lon_deg, h_m), each of shape S (uavdyn::LocalNed; ``uavdyn ned2geo``).
+
+    Raises:
+        ConfigError: an origin outside the ranges of :func:`geodetic_to_ecef`, NaN or inf, or a
+            result outside the height range (``uavdyn ned2geo``'s rules).
+        TypeError: None or a value that is not a number.
     """
     shape, p = rows(p_NoP_N_m, "p_NoP_N_m", (3,))
-    lat, lon, h = _uavdyn.ned_to_geodetic(p, origin_lat_deg=float(origin_lat_deg),
-                                          origin_lon_deg=float(origin_lon_deg), origin_h_m=float(origin_h_m))
+    lat, lon, h = _uavdyn.ned_to_geodetic(p, **_origin(origin_lat_deg, origin_lon_deg, origin_h_m))
     return shaped(lat, shape), shaped(lon, shape), shaped(h, shape)
 
 
@@ -133,7 +153,10 @@ def wind_triangle(
         (uavdyn::calc_wind_triangle).
 
     Raises:
-        TypeError: no attitude, or more than one form of it.
+        TypeError: no attitude, or more than one form of it; None or a value that is not a number.
+        ConfigError: a velocity that is not finite, an attitude that is not a rotation: Euler
+            angles not finite or a pitch outside [-pi/2, pi/2], a quaternion not unit within 1e-6,
+            a DCM not orthonormal within 1e-6 or improper (det -1).
     """
     euler_given = any(a is not None for a in (roll_rad, pitch_rad, yaw_rad))
     forms = sum([euler_given, q_NB is not None, R_NB is not None])

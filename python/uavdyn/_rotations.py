@@ -7,6 +7,14 @@ Euler angles: R_NB = Rz(yaw) Ry(pitch) Rx(roll) (active form). Results have roll
 of +-90 deg) only yaw - roll (pitch = +90 deg) or yaw + roll (pitch = -90 deg) is defined: roll is
 returned as 0 and yaw carries the whole rotation about the vertical, so that the angles reproduce
 the rotation.
+
+Inputs are checked (ConfigError, a ValueError, naming the argument, the row, the value and the
+rule): angles must be finite and pitch in [-pi/2, pi/2] (as the scenario reader's
+``euler_deg.pitch`` in [-90, 90]; a pitch beyond it is most often degrees given as radians);
+quaternions must be unit within 1e-6 (they are then normalized; a zero, non-finite or scaled
+quaternion is an error, e.g. ``q_NB = [0, 0, 0, 0]: must be a unit quaternion, | |q| - 1 | <= 1e-06
+(norm 0)``); DCMs must be finite, orthonormal within 1e-6 (max |R^T R - I|) and proper (det +1).
+None, booleans and strings are a TypeError.
 """
 
 from __future__ import annotations
@@ -28,7 +36,7 @@ def euler_to_quaternion(roll_rad: ArrayLike, pitch_rad: ArrayLike, yaw_rad: Arra
 
 def quaternion_to_euler(q_NB: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray]:
     """3-2-1 Euler angles (roll_rad, pitch_rad, yaw_rad), each of shape S, of quaternions q_NB of
-    shape S + (4,), scalar first (normalized first), with the gimbal-lock rule of the module
+    shape S + (4,), scalar first, unit within 1e-6 (normalized first), with the gimbal-lock rule of the module
     docstring (uavdyn::calc_euler_from_q)."""
     shape, q = rows(q_NB, "q_NB", (4,))
     r, p, y = _uavdyn.quaternion_to_euler(q)
@@ -43,8 +51,8 @@ def euler_to_dcm(roll_rad: ArrayLike, pitch_rad: ArrayLike, yaw_rad: ArrayLike) 
 
 
 def quaternion_to_dcm(q_NB: ArrayLike) -> FloatArray:
-    """R_NB, shape S + (3, 3), of quaternions q_NB of shape S + (4,), scalar first, normalized
-    first: R = I + 2 qw S(qv) + 2 S(qv)^2 (uavdyn::calc_R_from_q)."""
+    """R_NB, shape S + (3, 3), of quaternions q_NB of shape S + (4,), scalar first, unit within
+    1e-6, normalized first: R = I + 2 qw S(qv) + 2 S(qv)^2 (uavdyn::calc_R_from_q)."""
     shape, q = rows(q_NB, "q_NB", (4,))
     return _uavdyn.quaternion_to_dcm(q).reshape(shape + (3, 3))
 

@@ -4,15 +4,16 @@ in Python), and :func:`read_csv_log` (the CSV of ``uavdyn sim`` as the same resu
 
 from __future__ import annotations
 
+import errno
 import os
 from collections.abc import Callable, Iterator, Mapping
-from pathlib import Path
 from typing import Any, Optional, Union
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _uavdyn
-from ._arrays import FloatArray
+from ._arrays import FloatArray, as_float, as_number
 from ._scenario import scenario_from_dict
 
 ScenarioLike = Union[_uavdyn.Scenario, str, "os.PathLike[str]", Mapping[str, Any]]
@@ -108,7 +109,10 @@ def simulate(scenario: ScenarioLike, *, controls: ControlsLike = None) -> Simula
         not an exception.
 
     Raises:
-        ConfigError: the scenario or its settings break a rule.
+        ConfigError: the scenario or its settings break a rule; controls (given, or returned by
+            the function) with a command that is not finite or a throttle outside [0, 1].
+        TypeError: controls that are not None, a Controls or a callable, or a function that
+            returns something else.
     """
     sc = as_scenario(scenario)
     r = _uavdyn._simulate(sc, controls)
@@ -127,7 +131,12 @@ class Stepper(_uavdyn.Stepper):
 
     Args:
         scenario: a :class:`Scenario`, a scenario file path or a scenario dict.
-        step_s: the RK4 step (s); default ``scenario.simulation.step_s``.
+        step_s: the RK4 step (s), in [1e-6, 10]; default ``scenario.simulation.step_s``.
+
+    Controls (:meth:`set_controls`, ``controls = ...``) must be finite with the throttle in
+    [0, 1] (the scenario reader's rule; ConfigError otherwise, the controls unchanged); a surface
+    command beyond its actuator's limits is saturated there, as the scenario's own commands are,
+    and ``flight_condition.deflections`` shows the effective value.
 
     Example::
 
@@ -140,7 +149,21 @@ class Stepper(_uavdyn.Stepper):
     __slots__ = ()
 
     def __init__(self, scenario: ScenarioLike, *, step_s: Optional[float] = None) -> None:
-        super().__init__(as_scenario(scenario), step_s=step_s)
+        super().__init__(as_scenario(scenario), step_s=None if step_s is None else as_number(step_s, "step_s"))
+
+    def reset(self, state: Optional[ArrayLike] = None, *, t_s: float = 0.0) -> None:
+        """Restarts at ``state`` ((n,) in the layout of ``state_names``; default the scenario's
+        initial state) at time ``t_s`` (s); clears the stop and the recorded log; keeps the controls.
+
+        Raises:
+            ConfigError: a state of the wrong size, a NaN or infinite entry, an attitude
+                quaternion that is not unit within 1e-6, or a t_s that is not finite or beyond
+                1e9 s; the run goes on unchanged. (A state outside the atmosphere's range is
+                accepted and stops the run at once, reason 'atmosphere_range'.)
+            TypeError: a state or t_s that is not numeric (None inside the state, strings).
+        """
+        x = None if state is None else as_float(state, "state")
+        super().reset(x, t_s=as_number(t_s, "t_s"))
 
     def log(self) -> SimulationResult:
         """The rows appended by :meth:`record` since the last reset, as a
@@ -155,29 +178,21 @@ class Stepper(_uavdyn.Stepper):
 def read_csv_log(path: Union[str, "os.PathLike[str]"]) -> SimulationResult:
     """Reads a CSV log written by ``uavdyn sim`` (a header naming every column, one row per
     sample, a last line ``# status: REASON: MESSAGE``) into a :class:`SimulationResult`
-    (``steps`` is None; ``t_end_s`` is the last time_s).
+    (``steps`` is None; ``t_end_s`` is the last time_s, NaN without rows or a time_s column).
+
+    The C++ reader (uavdyn/io/csv_log_reader.hpp) is strict: it accepts what the log writer
+    writes, numbers as it writes them (non-finite values only as ``nan``, ``-nan``, ``inf``,
+    ``-inf``), and reads only regular files.
 
     Raises:
         FileNotFoundError: no such file.
-        ValueError: no header, a row of the wrong width, or no status line.
+        ValueError (ConfigError, 'path:line: reason'): no header, an empty or repeated column
+            name, a row of the wrong width, a field that is not a number, no status line, a line
+            after it; a path that is not a regular file or is too large.
     """
-    p = Path(path)
-    with p.open(encoding="utf-8") as f:
-        header = f.readline().strip()
-        lines = f.read().splitlines()
-    if not header or header.startswith("#"):
-        raise ValueError(f"{p}: no header line naming the columns")
-    names = header.split(",")
-    status = [ln for ln in lines if ln.startswith("# status: ")]
-    if not status:
-        raise ValueError(f"{p}: no '# status: REASON: MESSAGE' line: not a complete uavdyn sim log")
-    reason, _, message = status[-1][len("# status: "):].partition(": ")
-    rows = [ln for ln in lines if ln and not ln.startswith("#")]
-    data = np.empty((len(rows), len(names)), dtype=np.float64)
-    for i, ln in enumerate(rows):
-        fields = ln.split(",")
-        if len(fields) != len(names):
-            raise ValueError(f"{p}:{i + 2}: {len(fields)} values, the header names {len(names)} columns")
-        data[i] = [float(x) for x in fields]
-    t_end = float(data[-1, names.index("time_s")]) if rows and "time_s" in names else float("nan")
+    p = os.fspath(path)
+    if not os.path.exists(p):  # also a dangling link
+        raise FileNotFoundError(errno.ENOENT, os.strerror(errno.ENOENT), p)
+    names, data, reason, message = _uavdyn._read_csv_log(p)
+    t_end = float(data[-1, names.index("time_s")]) if len(data) and "time_s" in names else float("nan")
     return SimulationResult(data, names, reason, message, t_end, None)

@@ -38,7 +38,8 @@ def wind_triangle(v_NB_N_mps: ArrayLike, v_NA_N_mps: ArrayLike, R_NB: ArrayLike)
 
 # ---- dynamics --------------------------------------------------------------------------------
 class Controls:
-    """Commands (uavdyn::Controls): deflections in rad, throttle 0..1."""
+    """Commands (uavdyn::Controls): deflections in rad, throttle 0..1. Every value must be finite and
+    the throttle in [0, 1]: ConfigError on construction and on assignment otherwise."""
     elevator_rad: float
     aileron_rad: float
     rudder_rad: float
@@ -64,7 +65,7 @@ class Deflections:
     def flaps_rad(self) -> float: ...
 
 class EulerAngles:
-    """3-2-1 Euler angles (rad)."""
+    """3-2-1 Euler angles (rad): finite, pitch in [-pi/2, pi/2] (ConfigError otherwise)."""
     roll_rad: float
     pitch_rad: float
     yaw_rad: float
@@ -183,6 +184,7 @@ class Scenario:
 
 def load_scenario(path: Union[str, os.PathLike[str]]) -> Scenario: ...
 def load_scenario_from_string(text: str, name: str) -> Scenario: ...
+def _read_csv_log(path: Union[str, os.PathLike[str]]) -> tuple[list[str], _F, str, str]: ...
 
 # ---- sim -------------------------------------------------------------------------------------
 def _simulate(
@@ -192,7 +194,9 @@ def log_column_names(scenario: Scenario) -> list[str]: ...
 def state_names(scenario: Scenario) -> list[str]: ...
 
 class Stepper:
-    """Fixed-step RK4 simulation advanced from Python (uavdyn::Stepper)."""
+    """Fixed-step RK4 simulation advanced from Python (uavdyn::Stepper). step_s in [1e-6, 10] s;
+    controls finite with the throttle in [0, 1]; a reset state finite with a unit quaternion; t_s
+    finite within 1e9 s; 1 <= n <= 1e9 steps per call (ConfigError / ValueError otherwise)."""
     controls: Controls
     def __init__(self, scenario: Scenario, *, step_s: Optional[float] = None) -> None: ...
     def reset(self, state: Optional[ArrayLike] = None, *, t_s: float = 0.0) -> None: ...

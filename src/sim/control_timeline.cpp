@@ -35,8 +35,14 @@ double interpolate(const std::vector<double>& ts, const std::vector<double>& vs,
   }
   const auto it = std::upper_bound(ts.begin(), ts.end(), t);
   const size_t i = static_cast<size_t>(it - ts.begin());
-  const double w = (t - ts[i - 1]) / (ts[i] - ts[i - 1]);
-  return vs[i - 1] + w * (vs[i] - vs[i - 1]);
+  const double dt = ts[i] - ts[i - 1], dv = vs[i] - vs[i - 1];
+  if (std::isfinite(dt) && std::isfinite(dv)) {
+    return vs[i - 1] + (t - ts[i - 1]) / dt * dv;
+  }
+  // Rows near +-1.8e308 (finite, so valid): their differences overflow; halved they do not, and
+  // the blend of the two values stays between them (found by fuzzing: 0 * inf was NaN).
+  const double w = (0.5 * t - 0.5 * ts[i - 1]) / (0.5 * ts[i] - 0.5 * ts[i - 1]);
+  return vs[i - 1] * (1.0 - w) + vs[i] * w;
 }
 
 double increment(const ControlEvent& e, double t) {
