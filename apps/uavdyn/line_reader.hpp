@@ -13,21 +13,21 @@
 #include <string_view>
 #include <vector>
 
+#include "uavdyn/frames/geodetic_range.hpp"
+
 namespace uavdyn::cli {
 
-/// Latitude range accepted on input (deg).
-inline constexpr double kMinLat_deg = -90.0;
-inline constexpr double kMaxLat_deg = 90.0;
-/// Longitude range accepted on input (deg), as in GeographicLib: both 0..360 and -180..180 work.
-inline constexpr double kMinLon_deg = -540.0;
-inline constexpr double kMaxLon_deg = 540.0;
-/// Height range accepted on input and produced on output (m above the WGS-84 ellipsoid): the range
-/// over which uavdyn::calc_geodetic is documented to be accurate to 1e-8 m (frames/geodetic.hpp).
-inline constexpr double kMinHeight_m = -10'000.0;
-inline constexpr double kMaxHeight_m = 1'000'000.0;
-/// Slack (m) of the height range, on input and on results, so that rounding (about 1e-9 m) does
-/// not reject a point on the boundary after a round trip (geo2ecef | ecef2geo | geo2ecef).
-inline constexpr double kHeightSlack_m = 1e-3;
+/// The geodetic ranges accepted on input and produced on output: the library's
+/// (uavdyn/frames/geodetic_range.hpp), which the Python functions check too, so that both agree.
+/// The height range is where uavdyn::calc_geodetic is accurate to 1e-8 m; its slack keeps a point
+/// on the boundary after a round trip (geo2ecef | ecef2geo | geo2ecef).
+inline constexpr double kMinLat_deg = GeodeticRange::kMinLat_deg;
+inline constexpr double kMaxLat_deg = GeodeticRange::kMaxLat_deg;
+inline constexpr double kMinLon_deg = GeodeticRange::kMinLon_deg;
+inline constexpr double kMaxLon_deg = GeodeticRange::kMaxLon_deg;
+inline constexpr double kMinHeight_m = GeodeticRange::kMinHeight_m;
+inline constexpr double kMaxHeight_m = GeodeticRange::kMaxHeight_m;
+inline constexpr double kHeightSlack_m = GeodeticRange::kHeightSlack_m;
 
 /// Three numbers of one input or output line, in the order of the columns.
 using Triple = std::array<double, 3>;
