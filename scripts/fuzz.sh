@@ -2,10 +2,12 @@
 # Builds the libFuzzer targets (preset `fuzz`, clang-14 with ASan and UBSan) and runs them over
 # their seed corpora (docs/fuzzing.md).
 #
-#   scripts/fuzz.sh [-t SECONDS | -r RUNS] [-o OUT_DIR] [-j JOBS] [-f] [-n] [TARGET...]
+#   scripts/fuzz.sh [-t SECONDS | -r RUNS] [-s SECONDS] [-o OUT_DIR] [-j JOBS] [-f] [-n] [TARGET...]
 #
 #   -t SECONDS  run each target for this long (default 60)
 #   -r RUNS     run each target for this many executions instead (e.g. 1000000)
+#   -s SECONDS  the most one input may take before it counts as a hang (default 1; CI gives 10,
+#               because on a shared machine an input of 20 ms has passed 1 s of wall time)
 #   -o OUT_DIR  where crashes, slow inputs and the grown corpora go (default: a new folder under
 #               ${TMPDIR:-/tmp}, outside the repository); the seed corpora fuzz/corpus/ are read only
 #   -j JOBS     how many targets run at the same time (default 1)
@@ -15,7 +17,7 @@
 #   -n          do not build (use build/fuzz as it is)
 #   TARGET      scenario, airframe, control_table, geodesy_lines, csv_log (default: all)
 #
-# Each input may take at most 1 s (-timeout=1) and 2 GB (-rss_limit_mb=2048); leaks are errors
+# Each input may take at most 1 s (-s) and 2 GB (-rss_limit_mb=2048); leaks are errors
 # (detect_leaks=1). Prints each target's executions, exec/s, coverage (cov, ft) and corpus size from
 # libFuzzer's final stats; exits 1 when any target found a crash, a hang or a leak (or, in fork
 # mode, saved a timeout), the reproducer saved as OUT_DIR/<target>/crash-* (or leak-*, timeout-*,
@@ -30,15 +32,17 @@ out=""
 jobs=1
 build=1
 fork=()
-while getopts "t:r:o:j:fnh" opt; do
+per_input=1
+while getopts "t:r:s:o:j:fnh" opt; do
   case $opt in
     t) seconds=$OPTARG ;;
     r) runs=$OPTARG ;;
+    s) per_input=$OPTARG ;;
     o) out=$OPTARG ;;
     j) jobs=$OPTARG ;;
     f) fork=(-fork=1 -ignore_timeouts=1) ;;
     n) build=0 ;;
-    *) sed -n '2,22p' "$0"; exit 2 ;;
+    *) sed -n '2,24p' "$0"; exit 2 ;;
   esac
 done
 shift $((OPTIND - 1))
@@ -66,7 +70,7 @@ run_target() {
   local dict=()
   [ ! -f "fuzz/dict/$t.dict" ] || dict=(-dict="fuzz/dict/$t.dict")
   # The first corpus folder receives the new inputs; the seeds are only read.
-  build/fuzz/fuzz/fuzz_"$t" "${fork[@]}" "${limit[@]}" "${dict[@]}" -timeout=1 -rss_limit_mb=2048 -max_len=16384 \
+  build/fuzz/fuzz/fuzz_"$t" "${fork[@]}" "${limit[@]}" "${dict[@]}" -timeout="$per_input" -rss_limit_mb=2048 -max_len=16384 \
     -print_final_stats=1 -artifact_prefix="$dir/" "$dir/corpus" "fuzz/corpus/$t" >"$dir/fuzz.log" 2>&1
 }
 
