@@ -34,12 +34,14 @@ extern "C" void on_stop_signal(int signo) {
 }
 
 /// Installs on_stop_signal for SIGINT and SIGTERM for the lifetime of the object, then restores the
-/// previous handlers.
+/// previous handlers. The first signal asks the run to stop; a second one, while the log is being
+/// finished, ends the process as it would without the handler.
 class StopSignals {
  public:
   StopSignals() {
     struct sigaction sa {};
     sa.sa_handler = on_stop_signal;
+    sa.sa_flags = SA_RESETHAND;  // a second signal ends the process at once (the default action)
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, &old_int_);
     sigaction(SIGTERM, &sa, &old_term_);
@@ -96,6 +98,7 @@ struct FlightSummary {
 };
 
 int run_sim(const SimOptions& opt) {
+  const StopSignals signals;  // from the start: a signal during the trim stops the run at t = 0
   const Scenario scenario = load_scenario(opt.scenario);
   const Model model = build_model(scenario);
   const std::string out_path = opt.output.empty() ? scenario.output_file : opt.output;
@@ -134,7 +137,6 @@ int run_sim(const SimOptions& opt) {
     std::fprintf(stderr, "started from the trim: %s\n", start.trim->message.c_str());
   }
   const ControlTimeline controls(start.controls);
-  const StopSignals signals;
   const SimResult result =
       simulate(model, start.state, scenario.simulation, controls, sink, progress, &g_stop_request);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
