@@ -19,6 +19,7 @@ std::string prefix_of(const Scenario& scenario) { return scenario.file.empty() ?
 /// would otherwise "complete" with an absurd state): checked from the eigenvalues at x0.
 void check_step(const Scenario& scenario, const Model& model, const ScenarioStart& start) {
   const SimSettings& s = scenario.simulation;
+  s.validate();  // a NaN or negative step is that, not "too large" (a Scenario may be changed after loading)
   if (s.integrator != IntegratorKind::rk4) {
     return;  // DP45 chooses its own steps
   }
