@@ -91,7 +91,10 @@ TEST(FuzzCorpus, SeedsLoad) {
 TEST(FuzzHostile, TableGridWhoseSizeWrapsAround) {
   std::string bp = "[";
   for (int i = 0; i < 65536; ++i) {
-    bp += (i ? "," : "") + std::to_string(i);
+    if (i > 0) {
+      bp += ',';
+    }
+    bp += std::to_string(i);  // appended, not (i ? "," : "") + ...: GCC 12 warns on that under LTO
   }
   bp += "]";
   const std::string text =
