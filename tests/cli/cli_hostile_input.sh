@@ -8,7 +8,13 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.bash" "$@"
 
 # limited CMD...: CMD with at most 1 GiB of address space and 20 s of time, so that a regression
 # fails this test (exit 124 or an allocation failure) instead of hanging it or eating the memory.
-limited() { (ulimit -v 1048576 && exec timeout 20 "$@"); }
+# Under AddressSanitizer (which reserves terabytes of shadow address space at start) only the time
+# limit applies; ASan's own allocator reports a runaway allocation there.
+vmem_kib=1048576
+if ldd "$UAVDYN" 2>/dev/null | grep -q libasan; then
+  vmem_kib=unlimited
+fi
+limited() { (ulimit -v "$vmem_kib" && exec timeout 20 "$@"); }
 
 # printable_only FILE LABEL: FILE holds only printable ASCII and newlines (no raw byte of the input).
 printable_only() {
@@ -142,8 +148,8 @@ lines_at_most "$TMP/err.txt" 300 "binary input"
 [[ $(tail -n 1 "$TMP/out.txt") == "6378237 0 0" ]] || fail "binary input: the last good line is missing"
 # /dev/urandom never ends: the filter goes on line by line (each bad line reported, escaped) in
 # bounded memory until it is stopped; here standard error is cut after 1 MB, which ends it.
-bash -c '(ulimit -v 1048576; exec timeout 20 "$1" geo2ecef </dev/urandom 2>&1 >/dev/null) | head -c 1000000 >"$2"' \
-  _ "$UAVDYN" "$TMP/urandom_err.txt" || true
+bash -c '(ulimit -v "$3"; exec timeout 20 "$1" geo2ecef </dev/urandom 2>&1 >/dev/null) | head -c 1000000 >"$2"' \
+  _ "$UAVDYN" "$TMP/urandom_err.txt" "$vmem_kib" || true
 [[ $(wc -c <"$TMP/urandom_err.txt") -eq 1000000 ]] || fail "geo2ecef < /dev/urandom: stopped early"
 grep -q "^error: line [0-9]*: " "$TMP/urandom_err.txt" || fail "geo2ecef < /dev/urandom: no per-line errors"
 printable_only "$TMP/urandom_err.txt" "geo2ecef < /dev/urandom"
