@@ -57,13 +57,17 @@ OutputFile::OutputFile(std::string path, const std::vector<std::string>& inputs)
   struct stat st {};
   bool exists = ::lstat(path_.c_str(), &st) == 0;
   if (exists && S_ISLNK(st.st_mode)) {
-    std::error_code ec;
-    const fs::path resolved = fs::weakly_canonical(path_, ec);
-    if (ec) {
-      fail(path_, fmt::format("the symbolic link cannot be followed: {}", ec.message()));
+    // A link to a device or a pipe (/dev/stdout in a pipeline) is opened through the link; a link
+    // to a regular file, or one that dangles, is resolved so that the file itself is replaced.
+    exists = ::stat(path_.c_str(), &st) == 0;
+    if (!exists || S_ISREG(st.st_mode)) {
+      std::error_code ec;
+      const fs::path resolved = fs::weakly_canonical(path_, ec);
+      if (ec) {
+        fail(path_, fmt::format("the symbolic link cannot be followed: {}", ec.message()));
+      }
+      target_ = resolved.string();
     }
-    target_ = resolved.string();
-    exists = ::stat(target_.c_str(), &st) == 0;
   } else if (!exists && errno != ENOENT) {
     fail(path_, errno_text(errno));
   }

@@ -63,6 +63,10 @@ expect_rc 1 "-o FIFO without a reader"
 contains "$TMP/err.txt" "no program reads from" "-o FIFO without a reader"
 [[ -p $TMP/fifo ]] || fail "-o FIFO without a reader: no longer a FIFO"
 
+# 3b. /dev/stdout in a pipeline (a link to a pipe) is written through, not resolved and renamed.
+"$UAVDYN" sim "$TMP/ball.yaml" -o /dev/stdout -q 2>"$TMP/err.txt" | tail -n 1 >"$TMP/piped.txt"
+grep -q '^# status: completed: ' "$TMP/piped.txt" || { cat "$TMP/err.txt" >&2; fail "-o /dev/stdout into a pipe"; }
+
 # 4. A directory is refused and left alone.
 mkdir "$TMP/folder"
 run_cmd "$TMP/out.txt" "$TMP/err.txt" "$UAVDYN" sim "$TMP/ball.yaml" -o "$TMP/folder" -q
