@@ -4,11 +4,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fmt/format.h>
 #include <stdexcept>
 #include <system_error>
 #include <utility>
@@ -91,8 +91,7 @@ OutputFile::OutputFile(std::string path, const std::vector<std::string>& inputs)
     const int fd = ::open(target_.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
     if (fd < 0) {
       const int err = errno;
-      fail(path_, err == ENXIO ? std::string("is a FIFO (named pipe) that no program reads from")
-                               : errno_text(err));
+      fail(path_, err == ENXIO ? std::string("is a FIFO (named pipe) that no program reads from") : errno_text(err));
     }
     ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
     file_ = ::fdopen(fd, "w");

@@ -24,9 +24,9 @@ namespace uavdyn {
 
 /// The outcome of check_rk4_step.
 struct Rk4StepCheck {
-  bool stable = true;                  ///< the step is within largest_stable_step
-  double largest_stable_step = 0.0;    ///< (s); +inf when no mode limits the step
-  std::complex<double> eigenvalue{};   ///< the eigenvalue that sets largest_stable_step (1/s)
+  bool stable = true;                 ///< the step is within largest_stable_step
+  double largest_stable_step = 0.0;   ///< (s); +inf when no mode limits the step
+  std::complex<double> eigenvalue{};  ///< the eigenvalue that sets largest_stable_step (1/s)
 };
 
 /// |R(z)|, the magnitude of RK4's amplification factor for h lambda = z.

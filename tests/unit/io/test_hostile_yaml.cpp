@@ -88,7 +88,8 @@ TEST(HostileYaml, TextsThatHangYamlCppsLoadAllFailAtOnce) {
     const std::string msg = error_of(text);
     EXPECT_NE(msg.find("s.yaml:1: malformed YAML"), std::string::npos) << printable(text) << ": " << msg;
   }
-  EXPECT_EQ(error_of("a: 1\n---\nb: 2\n---\nc: 3\n"), "s.yaml: holds 3 YAML documents (separated by ---): expected one");
+  EXPECT_EQ(error_of("a: 1\n---\nb: 2\n---\nc: 3\n"),
+            "s.yaml: holds 3 YAML documents (separated by ---): expected one");
 }
 
 TEST(HostileYaml, BinaryBytesAreEscapedInMessages) {
@@ -97,7 +98,10 @@ TEST(HostileYaml, BinaryBytesAreEscapedInMessages) {
   const std::string value_msg = error_of(with(kGood, "duration_s: 10", "duration_s: \x1b]0;x\x07"));
   EXPECT_NE(value_msg.find("simulation.duration_s = \\x1b]0;x\\x07: expected a number"), std::string::npos)
       << value_msg;
-  const std::string garbage = error_of(std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10));
+  const std::string garbage =
+      error_of(std::string("\x7f"
+                           "ELF\x02\x01\x01\0\0\0",
+                           10));
   for (const char c : garbage) {
     EXPECT_TRUE(c >= 0x20 && c < 0x7f) << "raw byte " << static_cast<int>(static_cast<unsigned char>(c))
                                        << " in: " << printable(garbage);

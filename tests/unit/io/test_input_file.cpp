@@ -62,8 +62,9 @@ TEST(InputFile, NonRegularFilesAreRefusedWithTheirKindNotNotFound) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   auto refused = std::async(std::launch::async, [&] { return error_of(fifo); });
   ASSERT_EQ(refused.wait_for(std::chrono::seconds(20)), std::future_status::ready) << "read_input_file hung on a FIFO";
-  EXPECT_EQ(refused.get(), fifo + ": is a FIFO (named pipe), not a regular file: uavdyn reads its inputs only from "
-                                  "regular files");
+  EXPECT_EQ(refused.get(), fifo +
+                               ": is a FIFO (named pipe), not a regular file: uavdyn reads its inputs only from "
+                               "regular files");
 
   // A socket.
   const std::string sock = files.dir() + "/sock";
@@ -82,8 +83,9 @@ TEST(InputFile, LargerThanTheLimitIsRefusedWithTheLimit) {
   const test::TempFiles files;
   const std::string path = files.write("big.yaml", std::string(1001, 'a'));
   EXPECT_EQ(read_input_file(path, 1001).size(), 1001U);
-  EXPECT_EQ(error_of(path, 1000), path + ": is 1001 bytes: larger than the limit of 1000 bytes for an input file, "
-                                         "which keeps a wrong path from filling the memory (docs/limits.md)");
+  EXPECT_EQ(error_of(path, 1000), path +
+                                      ": is 1001 bytes: larger than the limit of 1000 bytes for an input file, "
+                                      "which keeps a wrong path from filling the memory (docs/limits.md)");
   EXPECT_EQ(kMaxInputFileBytes, std::uintmax_t{64} << 20);
 }
 

@@ -2,16 +2,16 @@
 // written directly, inputs are refused, temporaries are unique, and an interrupted log is kept as
 // <path>.partial (issue 13, class 4). Device nodes and FIFOs are made in a private folder: the
 // machine's /dev/null is never the target.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -148,8 +148,7 @@ TEST(OutputFile, DirectoryMissingFolderAndInputsAreRefusedWithTheReason) {
   fs::create_symlink(scenario, link);
   for (const std::string& target : {scenario, link}) {
     const std::string msg = error_of([&] { OutputFile out(target, {"other.yaml", scenario}); });
-    EXPECT_NE(msg.find("is the input file '" + scenario + "' of this run: refusing to overwrite it"),
-              std::string::npos)
+    EXPECT_NE(msg.find("is the input file '" + scenario + "' of this run: refusing to overwrite it"), std::string::npos)
         << msg;
   }
   EXPECT_EQ(slurp(scenario), "scenario\n");
@@ -189,7 +188,8 @@ TEST(CsvLogWriter, InterruptedLogIsKeptAsPartialWithItsStatusLine) {
   w.write_row(row);
   EXPECT_EQ(w.keep_partial("interrupted", "interrupted at t = 0.5 s\nby SIGINT"), path + ".partial");
   EXPECT_FALSE(fs::exists(path));
-  EXPECT_EQ(slurp(path + ".partial"), "time_s,h_m\n0.5,100\n# status: interrupted: interrupted at t = 0.5 s by SIGINT\n");
+  EXPECT_EQ(slurp(path + ".partial"),
+            "time_s,h_m\n0.5,100\n# status: interrupted: interrupted at t = 0.5 s by SIGINT\n");
   EXPECT_EQ(partials(files.dir()), std::vector<std::string>{"log.csv.partial"});
 }
 
