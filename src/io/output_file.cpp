@@ -6,11 +6,13 @@
 
 #include <fmt/format.h>
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
+#include <thread>
 #include <utility>
 
 namespace uavdyn {
@@ -49,7 +51,8 @@ mode_t new_file_mode() {
 
 }  // namespace
 
-OutputFile::OutputFile(std::string path, const std::vector<std::string>& inputs) : path_(std::move(path)) {
+OutputFile::OutputFile(std::string path, const std::vector<std::string>& inputs, double fifo_reader_wait_s)
+    : path_(std::move(path)) {
   if (path_.empty()) {
     fail(path_, "an empty file name");
   }
@@ -86,12 +89,20 @@ OutputFile::OutputFile(std::string path, const std::vector<std::string>& inputs)
   }
   if (exists && (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode))) {
     // Written directly: a rename over a device or a FIFO would replace it with a regular file.
-    // O_NONBLOCK: a FIFO without a reader fails with ENXIO instead of waiting for one.
+    // O_NONBLOCK: a FIFO without a reader fails with ENXIO instead of blocking; the reader is
+    // waited for, polling, at most fifo_reader_wait_s (it often starts just after the writer).
     direct_ = true;
-    const int fd = ::open(target_.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(fifo_reader_wait_s);
+    int fd = -1;
+    while ((fd = ::open(target_.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC)) < 0 && errno == ENXIO &&
+           std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
     if (fd < 0) {
       const int err = errno;
-      fail(path_, err == ENXIO ? std::string("is a FIFO (named pipe) that no program reads from") : errno_text(err));
+      fail(path_, err == ENXIO ? fmt::format("is a FIFO (named pipe) that no program reads from (waited {} s)",
+                                             fifo_reader_wait_s)
+                               : errno_text(err));
     }
     ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
     file_ = ::fdopen(fd, "w");

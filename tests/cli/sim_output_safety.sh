@@ -57,7 +57,15 @@ head -n 1 "$TMP/from_fifo.csv" | grep -q '^time_s,' || fail "-o FIFO: the reader
 tail -n 1 "$TMP/from_fifo.csv" | grep -q '^# status: completed: ' || fail "-o FIFO: the reader got no status line"
 no_partials "-o FIFO"
 
-# 3. A FIFO that nobody reads: an error at once, not a hang.
+# 2b. The writer first, the reader a second later (as in `uavdyn sim s.yaml -o p & cat p`).
+timeout 20 "$UAVDYN" sim "$TMP/ball.yaml" -o "$TMP/fifo" -q 2>"$TMP/err.txt" &
+writer=$!
+sleep 1
+timeout 20 cat "$TMP/fifo" >"$TMP/late_reader.csv"
+wait "$writer" || { cat "$TMP/err.txt" >&2; fail "-o FIFO with a late reader: the run failed"; }
+tail -n 1 "$TMP/late_reader.csv" | grep -q '^# status: completed: ' || fail "-o FIFO with a late reader: no status line"
+
+# 3. A FIFO that nobody reads: an error after the wait for a reader (10 s), not a hang.
 run_cmd "$TMP/out.txt" "$TMP/err.txt" timeout 20 "$UAVDYN" sim "$TMP/ball.yaml" -o "$TMP/fifo" -q
 expect_rc 1 "-o FIFO without a reader"
 contains "$TMP/err.txt" "no program reads from" "-o FIFO without a reader"

@@ -8,7 +8,8 @@
 ///   `.partial`. A symbolic link is followed: its target is replaced, the link kept.
 /// - A character device (/dev/null, a terminal) or a FIFO is written directly, never through a
 ///   temporary and a rename: renaming over /dev/null as root would replace the machine's
-///   /dev/null with a regular file. A FIFO without a reader is an error, not a hang.
+///   /dev/null with a regular file. A FIFO is waited on for a reader for a bounded time (a reader
+///   often starts just after the writer), then it is an error, never a hang.
 /// - A directory, a block device or a socket is refused, as is a path that is one of the run's
 ///   inputs (the scenario, the airframe, a control table), compared by file identity.
 /// Every error names the path and the reason (with the system's errno text where there is one).
@@ -22,8 +23,13 @@ namespace uavdyn {
 class OutputFile {
  public:
   /// Opens `path` for writing by the rules above. Throws std::runtime_error naming the path and the
-  /// reason. `inputs` are the files the run reads; `path` may not be any of them.
-  explicit OutputFile(std::string path, const std::vector<std::string>& inputs = {});
+  /// reason. `inputs` are the files the run reads; `path` may not be any of them. A FIFO without a
+  /// reader is waited on for at most `fifo_reader_wait_s` seconds.
+  explicit OutputFile(std::string path, const std::vector<std::string>& inputs = {},
+                      double fifo_reader_wait_s = kFifoReaderWait_s);
+
+  /// How long a FIFO output waits for a reader by default (s).
+  static constexpr double kFifoReaderWait_s = 10.0;
   /// Without commit() or keep_partial(): the temporary file is removed.
   ~OutputFile();
   OutputFile(const OutputFile&) = delete;

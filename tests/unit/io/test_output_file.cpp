@@ -113,11 +113,11 @@ TEST(OutputFile, CharacterDeviceIsWrittenDirectlyAndStaysADevice) {
   EXPECT_TRUE(partials(files.dir()).empty());
 }
 
-TEST(OutputFile, FifoIsWrittenDirectlyAndWithoutAReaderFailsAtOnce) {
+TEST(OutputFile, FifoIsWrittenDirectlyAndWithoutAReaderFailsAfterItsWait) {
   const test::TempFiles files;
   const std::string fifo = files.dir() + "/fifo";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  EXPECT_NE(error_of([&] { OutputFile out(fifo); }).find("is a FIFO (named pipe) that no program reads from"),
+  EXPECT_NE(error_of([&] { OutputFile out(fifo, {}, 0.05); }).find("is a FIFO (named pipe) that no program reads from"),
             std::string::npos);
   const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
   ASSERT_GE(reader, 0);
