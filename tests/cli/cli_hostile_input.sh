@@ -11,7 +11,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.bash" "$@"
 # Under AddressSanitizer (which reserves terabytes of shadow address space at start) only the time
 # limit applies; ASan's own allocator reports a runaway allocation there.
 vmem_kib=1048576
-if ldd "$UAVDYN" 2>/dev/null | grep -q libasan; then
+if ldd "$UAVDYN" 2>/dev/null | grep libasan >/dev/null; then  # no -q: an early exit would SIGPIPE ldd (pipefail)
   vmem_kib=unlimited
 fi
 limited() { (ulimit -v "$vmem_kib" && exec timeout 20 "$@"); }
