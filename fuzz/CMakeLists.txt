@@ -5,7 +5,8 @@
 # -fsanitize=fuzzer-no-link,address,undefined).
 
 add_library(uavdyn_fuzz_entries STATIC entries/feed_scenario.cpp entries/feed_tables.cpp
-                                       entries/feed_geodesy_lines.cpp ${PROJECT_SOURCE_DIR}/apps/uavdyn/line_reader.cpp)
+                                       entries/feed_geodesy_lines.cpp ${PROJECT_SOURCE_DIR}/apps/uavdyn/line_reader.cpp
+                                       ${PROJECT_SOURCE_DIR}/apps/uavdyn/geo_conversions.cpp)
 target_include_directories(uavdyn_fuzz_entries PUBLIC entries
                            PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/apps/uavdyn)
 target_link_libraries(uavdyn_fuzz_entries PUBLIC uavdyn PRIVATE fmt::fmt yaml-cpp uavdyn_warnings)

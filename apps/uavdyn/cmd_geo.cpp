@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "geo_conversions.hpp"
 #include "line_reader.hpp"
 #include "standard_input.hpp"
 #include "uavdyn/frames/geodetic.hpp"
@@ -18,10 +19,6 @@
 namespace uavdyn::cli {
 
 namespace {
-
-constexpr ColumnNames kGeoColumns{"lat_deg", "lon_deg", "h_m"};
-constexpr ColumnNames kEcefColumns{"x_m", "y_m", "z_m"};
-constexpr ColumnNames kNedColumns{"north_m", "east_m", "down_m"};
 
 const std::string kFilterFooter = fmt::format(
     "Input (standard input): one point per line, three numbers separated by spaces or\n"
@@ -55,60 +52,18 @@ const std::string kNedFooter =
     "--origin: geodetic position of No, lat_deg lon_deg h_m in the ranges above; a bad\n"
     "  origin is a usage error (exit 2).";
 
-Geodetic to_geodetic(const Triple& deg) { return Geodetic{deg[0] * kRadPerDeg, deg[1] * kRadPerDeg, deg[2]}; }
+int run_geo2ecef() { return run_triple_filter_on_standard_input(kGeoColumns, make_geo2ecef()); }
 
-Triple to_triple_deg(const Geodetic& geo) { return {geo.lat * kDegPerRad, geo.lon * kDegPerRad, geo.h}; }
-
-Triple to_triple(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
-// Checks the geodetic result of a conversion: finite and in the height range.
-std::optional<std::string> check_result(const Triple& geo_deg) {
-  for (const double v : geo_deg) {
-    if (!std::isfinite(v)) {
-      return "the conversion gave NaN/inf";
-    }
-  }
-  return check_result_height(geo_deg[2]);
-}
-
-int run_geo2ecef() {
-  return run_triple_filter_on_standard_input(kGeoColumns,
-                                             [](const Triple& in, Triple& out) -> std::optional<std::string> {
-                                               if (auto reason = check_geodetic_deg(in[0], in[1], in[2])) {
-                                                 return reason;
-                                               }
-                                               out = to_triple(calc_p_EoP_E(to_geodetic(in)));
-                                               return std::nullopt;
-                                             });
-}
-
-int run_ecef2geo() {
-  return run_triple_filter_on_standard_input(kEcefColumns,
-                                             [](const Triple& in, Triple& out) -> std::optional<std::string> {
-                                               out = to_triple_deg(calc_geodetic(Vec3(in[0], in[1], in[2])));
-                                               return check_result(out);
-                                             });
-}
+int run_ecef2geo() { return run_triple_filter_on_standard_input(kEcefColumns, make_ecef2geo()); }
 
 int run_geo2ned(const Geodetic& origin) {
   const LocalNed ned(origin);
-  return run_triple_filter_on_standard_input(kGeoColumns,
-                                             [&ned](const Triple& in, Triple& out) -> std::optional<std::string> {
-                                               if (auto reason = check_geodetic_deg(in[0], in[1], in[2])) {
-                                                 return reason;
-                                               }
-                                               out = to_triple(ned.calc_p_NoP_N(to_geodetic(in)));
-                                               return std::nullopt;
-                                             });
+  return run_triple_filter_on_standard_input(kGeoColumns, make_geo2ned(ned));
 }
 
 int run_ned2geo(const Geodetic& origin) {
   const LocalNed ned(origin);
-  return run_triple_filter_on_standard_input(kNedColumns,
-                                             [&ned](const Triple& in, Triple& out) -> std::optional<std::string> {
-                                               out = to_triple_deg(ned.calc_geodetic(Vec3(in[0], in[1], in[2])));
-                                               return check_result(out);
-                                             });
+  return run_triple_filter_on_standard_input(kNedColumns, make_ned2geo(ned));
 }
 
 // Adds the required --origin LAT_DEG LON_DEG H_M option; it is checked while parsing, so that a
