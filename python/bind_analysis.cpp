@@ -27,12 +27,12 @@
 #include "uavdyn/analysis/trim.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/core/validate.hpp"
+#include "uavdyn/dynamics/validate_state.hpp"
 #include "uavdyn/dynamics/state.hpp"
 #include "uavdyn/dynamics/validate_controls.hpp"
 #include "uavdyn/io/flight_setup.hpp"
 #include "uavdyn/io/scenario.hpp"
 #include "uavdyn/math/types.hpp"
-#include "uavdyn/math/validate_rotation.hpp"
 
 namespace uavdyn::python {
 
@@ -146,25 +146,12 @@ py::array_t<double> matrix_array(const Eigen::MatrixXd& M) {
 
 /// The state vector of `model` from a (n,) array: n = model.state_count(), every entry finite
 /// ("state[4] (v_mps) = nan: must be finite"), the attitude quaternion a unit quaternion within
-/// kUnitQuaternionTolerance (math/validate_rotation.hpp); otherwise ConfigError.
+/// kUnitQuaternionTolerance: validate_state (dynamics/validate_state.hpp); otherwise ConfigError.
 StateVector state_of(const Model& model, const Array& state) {
   const py::ssize_t n = rows_of(state, "state");
-  if (n != model.state_count()) {
-    throw ConfigError(fmt::format("state: {} entries, the model needs {} (Model.state_names)", n, model.state_count()));
-  }
+  validate_state(model, {state.data(), static_cast<std::size_t>(n)});  // before the copy: n may exceed kMaxStates
   StateVector x(n);
   std::copy(state.data(), state.data() + n, x.data());
-  for (py::ssize_t i = 0; i < n; ++i) {
-    if (!std::isfinite(x[i])) {
-      throw ConfigError(fmt::format("state[{}] ({}) = {}: must be finite", i,
-                                    model.state_names()[static_cast<std::size_t>(i)], x[i]));
-    }
-  }
-  const Vec4 q = x.segment<4>(StateIndex::kQuaternion);
-  if (const auto rule = check_unit_quaternion(q)) {
-    throw ConfigError(fmt::format("state[{}..{}] (qw, qx, qy, qz) = {}: {}", StateIndex::kQuaternion,
-                                  StateIndex::kQuaternion + 3, format_quaternion(q), *rule));
-  }
   return x;
 }
 

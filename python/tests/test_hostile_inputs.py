@@ -497,7 +497,7 @@ def test_model_calc_derivative_checks_state_controls_and_time(model, trimmed):
         model.calc_derivative(bad, u)
     with raises(uavdyn.ConfigError, "t_s = nan: must be finite"):
         model.calc_derivative(x, u, t_s=NAN)
-    with raises(uavdyn.ConfigError, "state: 12 entries"):
+    with raises(uavdyn.ConfigError, "the state has 12 entries, the model needs 16"):
         model.calc_derivative(x[:12], u)
 
 

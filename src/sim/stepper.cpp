@@ -8,7 +8,7 @@
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/dynamics/state.hpp"
 #include "uavdyn/dynamics/validate_controls.hpp"
-#include "uavdyn/math/validate_rotation.hpp"
+#include "uavdyn/dynamics/validate_state.hpp"
 
 namespace uavdyn {
 
@@ -40,23 +40,7 @@ Stepper::Stepper(const Model& model, const StateVector& x0, const StepperSetting
 }
 
 void Stepper::reset(const StateVector& x0, double t0) {
-  if (x0.size() != model_.state_count()) {
-    throw ConfigError(fmt::format("stepper: the state has {} entries, the model needs {}", x0.size(),
-                                  model_.state_count()));
-  }
-  if (!x0.allFinite()) {
-    Eigen::Index i = 0;
-    while (std::isfinite(x0[i])) {
-      ++i;
-    }
-    throw ConfigError(fmt::format("stepper: state[{}] ({}) = {}: must be finite", i,
-                                  model_.state_names()[static_cast<std::size_t>(i)], x0[i]));
-  }
-  const Vec4 q = x0.segment<4>(StateIndex::kQuaternion);
-  if (const auto rule = check_unit_quaternion(q)) {
-    throw ConfigError(fmt::format("stepper: state[{}..{}] (qw, qx, qy, qz) = {}: {}", StateIndex::kQuaternion,
-                                  StateIndex::kQuaternion + 3, format_quaternion(q), *rule));
-  }
+  validate_state(model_, {x0.data(), static_cast<std::size_t>(x0.size())}, "stepper: ");
   if (!(std::isfinite(t0) && std::abs(t0) <= kMaxAbsTime)) {
     throw ConfigError(fmt::format("stepper: t0_s = {}: must be finite and in [-{}, {}] s", t0, kMaxAbsTime,
                                   kMaxAbsTime));
