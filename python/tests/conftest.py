@@ -1,6 +1,6 @@
-"""Shared fixtures of the Python tests: the source tree, the `uavdyn` CLI of the same build, and a
-guard that the run collected tests (so that pytest's exit code 5, "no tests collected", cannot
-pass for a result in CTest)."""
+"""Shared fixtures of the Python tests: the source tree, the `uavdyn` CLI of the same build, the book's
+Aerosonde model and its trim, and a guard that the run collected tests (so that pytest's exit code 5, "no
+tests collected", cannot pass for a result in CTest)."""
 
 from __future__ import annotations
 
@@ -50,3 +50,19 @@ def run_python(*args: str, cwd: Path | None = None) -> subprocess.CompletedProce
 def pytest_collection_finish(session: pytest.Session) -> None:
     if not session.items and not session.config.option.collectonly:
         raise pytest.UsageError("no Python tests were collected from python/tests: check the path")
+
+
+@pytest.fixture(scope="module")
+def model() -> "uavdyn.Model":
+    """The Aerosonde in Beard & McLain's constant air (1.2682 kg/m^3) and gravity (9.81 m/s^2)."""
+    import uavdyn
+
+    return uavdyn.Model.from_airframe("aerosonde", density_kgpm3=1.2682, gravity_mps2=9.81)
+
+
+@pytest.fixture(scope="module")
+def trimmed(model) -> "uavdyn.TrimResult":
+    """That model's straight, level trim at 25 m/s."""
+    import uavdyn
+
+    return uavdyn.trim(model, airspeed_mps=25.0)

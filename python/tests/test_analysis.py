@@ -20,16 +20,6 @@ SETUP = ("--density-kgpm3", "1.2682", "--gravity-mps2", "9.81")
 
 
 @pytest.fixture(scope="module")
-def model() -> uavdyn.Model:
-    return uavdyn.Model.from_airframe("aerosonde", density_kgpm3=1.2682, gravity_mps2=9.81)
-
-
-@pytest.fixture(scope="module")
-def trimmed(model) -> uavdyn.TrimResult:
-    return uavdyn.trim(model, airspeed_mps=25.0)
-
-
-@pytest.fixture(scope="module")
 def analysis(trimmed) -> uavdyn.LinearAnalysis:
     return uavdyn.linear_analysis(trimmed)
 

@@ -426,16 +426,6 @@ def test_simulate_rejects_bad_constant_and_scheduled_controls():
         uavdyn.simulate(BALL, controls=lambda t: None)
 
 
-@pytest.fixture(scope="module")
-def model() -> uavdyn.Model:
-    return uavdyn.Model.from_airframe("aerosonde", density_kgpm3=1.2682, gravity_mps2=9.81)
-
-
-@pytest.fixture(scope="module")
-def trimmed(model) -> uavdyn.TrimResult:
-    return uavdyn.trim(model, airspeed_mps=25.0)
-
-
 @pytest.mark.parametrize("kw, exc, pattern", [
     ({"airspeed_mps": None}, TypeError, "airspeed_mps must be a real number"),
     ({"airspeed_mps": "25"}, TypeError, "airspeed_mps must be a real number"),
