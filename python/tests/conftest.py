@@ -1,6 +1,6 @@
-"""Shared fixtures of the Python tests: the source tree, the `uavdyn` CLI of the same build, the book's
-Aerosonde model and its trim, and a guard that the run collected tests (so that pytest's exit code 5, "no
-tests collected", cannot pass for a result in CTest)."""
+"""Shared fixtures of the Python tests: the source tree, the `uavdyn` CLI of the same build, the
+book's Aerosonde model and its trim, and a guard that the run collected tests (so that pytest's
+exit code 5, "no tests collected", cannot pass for a result in CTest)."""
 
 from __future__ import annotations
 
