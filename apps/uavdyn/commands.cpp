@@ -4,9 +4,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -14,7 +12,6 @@
 #include <vector>
 
 #include "uavdyn/core/closest_name.hpp"
-#include "uavdyn/core/limits.hpp"
 #include "uavdyn/core/printable.hpp"
 #include "uavdyn/io/input_file.hpp"
 
@@ -40,27 +37,8 @@ std::string input_file_problem(const std::string& path) {
   if (path.empty()) {
     return "'': an empty file name";
   }
-  const std::string shown = printable(path, kMaxShownPath);
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) {
-    const int err = errno;
-    struct stat link {};
-    if (err == ENOENT && ::lstat(path.c_str(), &link) == 0) {
-      return shown + ": is a broken symbolic link (its target does not exist)";
-    }
-    if (err == ENOENT || err == ENOTDIR) {
-      return shown + ": file not found";
-    }
-    return shown + ": cannot be read: " + std::strerror(err);
-  }
-  if (const std::string kind = describe_non_regular(path); !kind.empty()) {
-    return shown + ": is " + kind + ", not a regular file";
-  }
-  if (static_cast<std::uintmax_t>(st.st_size) > kMaxInputFileBytes) {
-    return fmt::format("{}: is {} bytes: larger than the limit of {} bytes ({} MiB) for an input file", shown,
-                       static_cast<std::uintmax_t>(st.st_size), kMaxInputFileBytes, kMaxInputFileBytes >> 20);
-  }
-  return "";
+  const std::optional<std::string> reason = check_input_file(path);
+  return reason ? printable(path, kMaxShownPath) + ": " + *reason : std::string();
 }
 
 // --- the report of a command line that did not parse -------------------------------------------

@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "uavdyn/core/error.hpp"
+#include "uavdyn/core/printable.hpp"
 
 namespace uavdyn {
 
@@ -36,12 +37,36 @@ std::string kind_of(mode_t mode) {
   return "not a regular file";
 }
 
-[[noreturn]] void fail(const std::string& path, const std::string& reason) {
-  throw ConfigError(fmt::format("{}: {}", path, reason));
+// The reasons, worded once for read_input_file and check_input_file.
+
+std::string not_regular(const std::string& kind) {
+  return fmt::format("is {}, not a regular file: uavdyn reads its inputs only from regular files", kind);
 }
 
-[[noreturn]] void fail_not_regular(const std::string& path, const std::string& kind) {
-  fail(path, fmt::format("is {}, not a regular file: uavdyn reads its inputs only from regular files", kind));
+std::string too_large(std::uintmax_t size, std::uintmax_t max_bytes) {
+  return fmt::format(
+      "is {} bytes: larger than the limit of {} bytes for an input file, which keeps a wrong path "
+      "from filling the memory (docs/limits.md)",
+      size, max_bytes);
+}
+
+/// Why a path that stat or open failed on with `err` cannot be read.
+std::string not_readable(const std::string& path, int err) {
+  struct stat link {};
+  if (err == ENOENT && ::lstat(path.c_str(), &link) == 0) {
+    return "is a broken symbolic link (its target does not exist)";
+  }
+  if (err == ENOENT) {
+    return "file not found";
+  }
+  if (err == ENOTDIR) {
+    return "file not found (a part of the path is not a directory)";
+  }
+  return fmt::format("cannot be read: {}", std::strerror(err));
+}
+
+[[noreturn]] void fail(const std::string& path, const std::string& reason) {
+  throw ConfigError(fmt::format("{}: {}", printable(path, 256), reason));
 }
 
 /// Closes a descriptor at the end of its scope.
@@ -64,6 +89,26 @@ std::string describe_non_regular(const std::string& path) {
   return kind_of(st.st_mode);
 }
 
+std::optional<std::string> check_input_file(const std::string& path, std::uintmax_t max_bytes) {
+  if (path.empty()) {
+    return std::string("an empty file name");
+  }
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    return not_readable(path, errno);
+  }
+  if (const std::string kind = kind_of(st.st_mode); !kind.empty()) {
+    return not_regular(kind);
+  }
+  if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) {
+    return too_large(static_cast<std::uintmax_t>(st.st_size), max_bytes);
+  }
+  if (::access(path.c_str(), R_OK) != 0) {
+    return not_readable(path, errno);
+  }
+  return std::nullopt;
+}
+
 std::string read_input_file(const std::string& path, std::uintmax_t max_bytes) {
   if (path.empty()) {
     fail("''", "an empty file name");
@@ -73,30 +118,19 @@ std::string read_input_file(const std::string& path, std::uintmax_t max_bytes) {
   if (f.fd < 0) {
     const int err = errno;
     if (const std::string kind = describe_non_regular(path); !kind.empty()) {
-      fail_not_regular(path, kind);  // a socket cannot be opened at all
+      fail(path, not_regular(kind));  // a socket cannot be opened at all
     }
-    if (err == ENOENT) {
-      fail(path, "file not found");
-    }
-    if (err == ENOTDIR) {
-      fail(path, "file not found (a part of the path is not a directory)");
-    }
-    fail(path, fmt::format("cannot be read: {}", std::strerror(err)));
+    fail(path, not_readable(path, err));
   }
   struct stat st {};
   if (::fstat(f.fd, &st) != 0) {
-    fail(path, fmt::format("cannot be read: {}", std::strerror(errno)));
+    fail(path, not_readable(path, errno));
   }
   if (const std::string kind = kind_of(st.st_mode); !kind.empty()) {
-    fail_not_regular(path, kind);
+    fail(path, not_regular(kind));
   }
-  const auto too_large = [&](std::uintmax_t size) {
-    fail(path, fmt::format("is {} bytes: larger than the limit of {} bytes for an input file, which keeps a "
-                           "wrong path from filling the memory (docs/limits.md)",
-                           size, max_bytes));
-  };
   if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) {
-    too_large(static_cast<std::uintmax_t>(st.st_size));
+    fail(path, too_large(static_cast<std::uintmax_t>(st.st_size), max_bytes));
   }
   std::string text;
   text.reserve(static_cast<std::size_t>(st.st_size));
@@ -107,13 +141,13 @@ std::string read_input_file(const std::string& path, std::uintmax_t max_bytes) {
       if (errno == EINTR) {
         continue;
       }
-      fail(path, fmt::format("cannot be read: {}", std::strerror(errno)));
+      fail(path, not_readable(path, errno));
     }
     if (n == 0) {
       break;
     }
     if (text.size() + static_cast<std::size_t>(n) > max_bytes) {
-      too_large(text.size() + static_cast<std::size_t>(n));
+      fail(path, too_large(text.size() + static_cast<std::size_t>(n), max_bytes));  // it grew while read
     }
     text.append(buffer, static_cast<std::size_t>(n));
   }

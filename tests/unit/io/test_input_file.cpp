@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <future>
+#include <optional>
 #include <string>
 
 #include "temp_files.hpp"
@@ -77,6 +78,30 @@ TEST(InputFile, NonRegularFilesAreRefusedWithTheirKindNotNotFound) {
   ASSERT_EQ(::bind(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr), 0);
   EXPECT_NE(error_of(sock).find("is a socket, not a regular file"), std::string::npos);
   ::close(fd);
+}
+
+// check_input_file gives read_input_file's reasons without opening anything (a FIFO never blocks it).
+TEST(InputFile, CheckWithoutOpeningGivesTheSameReasons) {
+  const test::TempFiles files;
+  const std::string good = files.write("good.yaml", "a: 1\n");
+  EXPECT_EQ(check_input_file(good), std::nullopt);
+  const std::string fifo = files.dir() + "/fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& path : {fifo, files.dir(), std::string("/dev/zero"), files.dir() + "/none"}) {
+    const std::optional<std::string> reason = check_input_file(path);
+    ASSERT_TRUE(reason.has_value()) << path;
+    EXPECT_EQ(path + ": " + *reason, error_of(path)) << "the two must word a refusal alike";
+  }
+  const std::string link = files.dir() + "/broken.yaml";
+  std::filesystem::create_symlink(files.dir() + "/nowhere.yaml", link);
+  EXPECT_EQ(check_input_file(link), "is a broken symbolic link (its target does not exist)");
+  EXPECT_EQ(error_of(link), link + ": is a broken symbolic link (its target does not exist)");
+  EXPECT_EQ(check_input_file(good, 2), "is 5 bytes: larger than the limit of 2 bytes for an input file, which keeps a "
+                                       "wrong path from filling the memory (docs/limits.md)");
+}
+
+TEST(InputFile, ControlBytesOfAPathAreEscapedInTheMessage) {
+  EXPECT_EQ(error_of("/tmp/\x1b[31mnone"), "/tmp/\\x1b[31mnone: file not found");
 }
 
 TEST(InputFile, LargerThanTheLimitIsRefusedWithTheLimit) {
