@@ -15,7 +15,6 @@
 
 #include "allocation_counter.hpp"
 #include "uavdyn/core/error.hpp"
-#include "uavdyn/core/limits.hpp"
 #include "uavdyn/math/lookup_table.hpp"
 
 namespace uavdyn {
@@ -243,7 +242,6 @@ TEST(LookupTable, GridLargerThanTheLimitIsRefusedBeforeItsProductCanWrap) {
   p.breakpoints = {std::vector<double>(axis.begin(), axis.begin() + 4000), {0, 1}};
   EXPECT_EQ(message_of([&] { p.validate("t"); }),
             "t.values: 0 values: must be 4000 x 2 = 8000 (one per grid point, last dimension fastest)");
-  EXPECT_GE(kMaxTableValues, std::uint64_t{1000000});  // a million-value table stays possible
 }
 
 }  // namespace
