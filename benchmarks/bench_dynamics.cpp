@@ -10,6 +10,7 @@
 #include "uavdyn/forces/constant_aero.hpp"
 #include "uavdyn/sim/integrators.hpp"
 #include "uavdyn/sim/simulator.hpp"
+#include "uavdyn/sim/step_core.hpp"
 #include "uavdyn/io/scenario.hpp"
 #include "uavdyn/io/scenario_start.hpp"
 #include "uavdyn/sim/control_timeline.hpp"
@@ -64,9 +65,11 @@ void BM_Derivative(benchmark::State& state) {
   const StateVector x = initial_state(model);
   StateVector xdot(model.state_count());
   const Controls u;
+  const StepInputs in;
+  DerivativeData data = model.make_data();
   double t = 0.0;
   for (auto _ : state) {
-    model.calc_derivative(t, x, u, xdot);
+    model.calc_derivative(t, x, u, in, xdot, &data);
     benchmark::DoNotOptimize(xdot.data());
     t += 1e-3;
   }
@@ -77,7 +80,11 @@ void BM_Rk4Step(benchmark::State& state) {
   const Model model = make_model(static_cast<EarthKind>(state.range(0)), state.range(1) != 0);
   StateVector x = initial_state(model);
   const Controls u;
-  const auto f = [&](double tt, const StateVector& xx, StateVector& xd) { model.calc_derivative(tt, xx, u, xd); };
+  const StepInputs in;
+  DerivativeData data = model.make_data();
+  const auto f = [&](double tt, const StateVector& xx, StateVector& xd) {
+    model.calc_derivative(tt, xx, u, in, xd, &data);
+  };
   Rk4Workspace ws;
   double t = 0.0;
   for (auto _ : state) {
@@ -114,7 +121,9 @@ namespace {
 
 // The Aerosonde of the README's main job (Beard & McLain aerodynamics, motor and propeller,
 // actuator lags from the bundled airframe, Dryden turbulence): one RK4 step at 10 ms, with the
-// turbulence noise and filter coefficients held over the step as the simulator holds them.
+// turbulence noise and filter coefficients held over the step as the stepping core holds them
+// (the coefficients computed once per step, from a flight condition that the core has anyway for
+// its stop checks and that this benchmark takes once).
 void BM_AerosondeRk4Step(benchmark::State& state) {
   const uavdyn::Scenario sc =
       uavdyn::load_scenario(std::string(UAVDYN_SOURCE_DIR) + "/examples/aerosonde/doublet_in_turbulence.yaml");
@@ -124,14 +133,18 @@ void BM_AerosondeRk4Step(benchmark::State& state) {
   StateVector x = start.state;
   uavdyn::TurbulenceNoise source(1);
   const std::array<double, 6> noise = source.draw(0.01);
-  uavdyn::DerivativeWorkspace dws;
-  const auto f = [&](double tt, const StateVector& xx, StateVector& xd) { model.calc_derivative(tt, xx, u, dws, xd); };
+  uavdyn::DerivativeData data = model.make_data();
+  uavdyn::StepInputs in;
+  const auto f = [&](double tt, const StateVector& xx, StateVector& xd) {
+    model.calc_derivative(tt, xx, u, in, xd, &data);
+  };
   Rk4Workspace ws;
   double t = 0.0;
   const StateVector x0 = x;
+  const uavdyn::FlightCondition fc0 = model.calc_flight_condition(t, x, u, uavdyn::FlightConditionDetail::dynamics);
   long n = 0;
   for (auto _ : state) {
-    dws.turbulence.start_step(noise);  // as the simulator starts each step
+    in = model.calc_step_inputs(fc0, noise);  // per step, as the stepping core computes them
     rk4_step(f, t, x, 0.01, ws);
     normalize_attitude(x);
     benchmark::DoNotOptimize(x.data());
@@ -142,5 +155,28 @@ void BM_AerosondeRk4Step(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_AerosondeRk4Step);
+
+// The same Aerosonde through the stepping core (sim/step_core.hpp) that simulate() and the Stepper
+// run: the noise draw, the held inputs, the RK4 step, the flight condition at its end and the stop
+// checks; steps per second of what a driver gets.
+void BM_AerosondeStepCore(benchmark::State& state) {
+  const uavdyn::Scenario sc =
+      uavdyn::load_scenario(std::string(UAVDYN_SOURCE_DIR) + "/examples/aerosonde/doublet_in_turbulence.yaml");
+  const Model model = uavdyn::build_model(sc);
+  const uavdyn::ScenarioStart start = uavdyn::make_scenario_start(sc, model);
+  const Controls u = uavdyn::ControlTimeline(start.controls).at(0.0);
+  uavdyn::StepCore core(model, uavdyn::StepCoreSettings{});
+  core.reset(start.state, 0.0, u);
+  long n = 0;
+  for (auto _ : state) {
+    core.step(0.01, 0.01 * static_cast<double>(core.steps() + 1), u);
+    benchmark::DoNotOptimize(core.x().data());
+    if (++n % 2000 == 0) {
+      core.reset(start.state, 0.0, u);  // stay near the trimmed flight
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_AerosondeStepCore);
 
 }  // namespace

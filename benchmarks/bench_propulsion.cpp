@@ -83,9 +83,10 @@ void BM_MotorPropeller_rotor_state_calc_state_derivative(benchmark::State& state
   const StateVector x = make_state();
   StateVector xdot = StateVector::Zero(kOffset + 1);
   const uavdyn::Controls u;
+  const uavdyn::StepInputs in;
   std::size_t i = 0;
   for (auto _ : state) {
-    prop.calc_state_derivative(fcs[i++ & (kInputs - 1)], u, x, xdot);
+    prop.calc_state_derivative(fcs[i++ & (kInputs - 1)], u, x, in, xdot);
     benchmark::DoNotOptimize(xdot.data());
     benchmark::ClobberMemory();
   }

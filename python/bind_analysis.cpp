@@ -324,7 +324,7 @@ void bind_analysis(py::module_& m) {
             validate_controls(controls, "controls");
             require_finite(t_s, "t_s");
             StateVector xdot(x.size());
-            mo.calc_derivative(t_s, x, controls, xdot);
+            mo.calc_derivative(t_s, x, controls, StepInputs{}, xdot);
             return vector_array(xdot.data(), xdot.size());
           },
           py::arg("state"), py::arg("controls"), py::kw_only(), py::arg("t_s") = 0.0,

@@ -8,8 +8,8 @@
 
 #include "bindings.hpp"
 #include "uavdyn/core/error.hpp"
-#include "uavdyn/dynamics/controls.hpp"
-#include "uavdyn/dynamics/flight_condition.hpp"
+#include "uavdyn/vocabulary/controls.hpp"
+#include "uavdyn/vocabulary/flight_condition.hpp"
 #include "uavdyn/dynamics/validate_controls.hpp"
 #include "uavdyn/math/euler.hpp"
 #include "uavdyn/math/validate_rotation.hpp"

@@ -67,7 +67,7 @@ LinearModel linearize(const Model& model, const StateVector& x, const Controls& 
     const Controls uz = to_controls(z.tail(kInputCount));
     const StateVector xz = euler ? internal::from_euler_form(model, s) : StateVector(s);
     StateVector xdot(xz.size());
-    model.calc_derivative(0.0, xz, uz, xdot);
+    model.calc_derivative(0.0, xz, uz, StepInputs{}, xdot);
     const FlightCondition fc = model.calc_flight_condition(0.0, xz, uz, FlightConditionDetail::full);
     Eigen::VectorXd out(n + no);
     out.head(n) = euler ? internal::calc_euler_form_rate(model, s, xdot, fc) : Eigen::VectorXd(xdot);

@@ -36,7 +36,7 @@ struct Evaluation {
 Evaluation evaluate(const Model& model, Point pt) {
   model.settle_extra_states(0.0, pt.u, pt.x);
   Evaluation ev{StateVector(pt.x.size()), model.calc_flight_condition(0.0, pt.x, pt.u, FlightConditionDetail::full)};
-  model.calc_derivative(0.0, pt.x, pt.u, ev.xdot);
+  model.calc_derivative(0.0, pt.x, pt.u, StepInputs{}, ev.xdot);
   return ev;
 }
 

@@ -168,7 +168,7 @@ class TrimProblem {
   void residual(const Eigen::VectorXd& z, Eigen::VectorXd& r) const {
     const TrimPoint p = internal::make_trim_point(model_, spec_, values_of(z));
     StateVector xdot(p.state.size());
-    model_.calc_derivative(0.0, p.state, p.controls, xdot);
+    model_.calc_derivative(0.0, p.state, p.controls, StepInputs{}, xdot);
     r.resize(values());
     // d(v_AB_B)/dt = d(v_B)/dt + w_NB_B x (R_BN v_NA_N) for a wind constant in N.
     const Vec3 v_wind_B = p.state.segment<3>(StateIndex::kVelocity) - p.v_AB_B;
@@ -220,11 +220,16 @@ struct LmFunctor {
   }
 };
 
-/// True for the extra states that a steady flight holds: all but the discrete gusts' penetration
-/// distances, which grow like a position.
+/// True for the extra states that a steady flight holds: those of the blocks whose TrimRule is
+/// steady (all but the discrete gusts' penetration distances, which grow like a position).
 bool is_steady_state(const Model& model, std::size_t i) {
-  const auto first_gust = static_cast<std::size_t>(model.gust_offset());
-  return model.gust_offset() < 0 || i < first_gust || i >= first_gust + model.environment().gusts.size();
+  for (const StateBlock* b : model.blocks()) {
+    const auto first = static_cast<std::size_t>(b->state_offset());
+    if (i >= first && i < first + static_cast<std::size_t>(b->state_count())) {
+      return b->trim_rule() == TrimRule::steady;
+    }
+  }
+  return true;
 }
 
 std::vector<std::string> residual_names(const Model& model) {
@@ -266,7 +271,7 @@ TrimResult trim(const Model& model, const TrimSpec& requested, const TrimOptions
   Eigen::VectorXd r;
   problem.residual(z, r);
   StateVector xdot(p.state.size());
-  model.calc_derivative(0.0, p.state, p.controls, xdot);
+  model.calc_derivative(0.0, p.state, p.controls, StepInputs{}, xdot);
   result.residual.assign(r.data(), r.data() + kAccelerationCount);
   for (Eigen::Index i = StateIndex::kRigidBodyCount; i < xdot.size(); ++i) {
     if (is_steady_state(model, static_cast<std::size_t>(i))) {

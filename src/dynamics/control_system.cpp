@@ -117,31 +117,31 @@ Deflections ControlSystem::calc_deflections(const StateVector& x, const Controls
   for (size_t i = 0; i < kMaxSurfaces; ++i) {  // a fixed count: unrolled, s stays in registers
     const int k = state_index_[i];
     if (k >= 0) {
-      s[i] = x[offset_ + k];
+      s[i] = x[state_offset() + k];
     }
   }
   return demix(s);
 }
 
 void ControlSystem::calc_state_derivative(const StateVector& x, const Controls& u, StateVector& xdot) const {
-  if (state_count_ > 0) {
-    Deflections unused;
-    calc_deflections_and_rates(x, u, unused, xdot);
+  const std::array<double, kMaxSurfaces> s = mix(u);  // the limited commands
+  for (size_t i = 0; i < kMaxSurfaces; ++i) {         // a fixed count: unrolled, s stays in registers
+    const int k = state_index_[i];
+    if (k >= 0) {
+      xdot[state_offset() + k] = actuator_rate(i, s[i], x[state_offset() + k]);
+    }
   }
 }
 
-void ControlSystem::calc_deflections_and_rates(const StateVector& x, const Controls& u, Deflections& d,
-                                               StateVector& xdot) const {
-  std::array<double, kMaxSurfaces> s = mix(u);  // the limited commands, then the deflections
-  for (size_t i = 0; i < kMaxSurfaces; ++i) {   // a fixed count: unrolled, s stays in registers
-    const int k = state_index_[i];
-    if (k >= 0) {
-      const double delta = x[offset_ + k];
-      xdot[offset_ + k] = actuator_rate(i, s[i], delta);
-      s[i] = delta;
-    }
-  }
-  d = demix(s);
+void ControlSystem::calc_state_derivative(const FlightCondition& fc, const Controls& u, const StateVector& x,
+                                          const StepInputs& in, StateVector& xdot) const {
+  (void)fc, (void)in;
+  calc_state_derivative(x, u, xdot);
+}
+
+void ControlSystem::settle_states(const FlightCondition& fc, const Controls& u, StateVector& x) const {
+  (void)fc;
+  init_states(u, x);
 }
 
 void ControlSystem::init_states(const Controls& u, StateVector& x) const {
@@ -149,7 +149,7 @@ void ControlSystem::init_states(const Controls& u, StateVector& x) const {
   for (int i = 0; i < n_; ++i) {
     const int k = state_index_[static_cast<size_t>(i)];
     if (k >= 0) {
-      x[offset_ + k] = cmd[static_cast<size_t>(i)];
+      x[state_offset() + k] = cmd[static_cast<size_t>(i)];
     }
   }
 }

@@ -20,64 +20,88 @@
 namespace uavdyn {
 
 Model::Model(const RigidBody& body, const Environment& env, std::vector<std::unique_ptr<ForceComponent>> components,
-             const ControlSystem& controls)
+             const ControlSystem& controls, std::vector<std::unique_ptr<StateBlock>> extra_blocks)
     : body_(body),
       env_(env),
+      controls_(std::make_unique<ControlSystem>(controls)),
       components_(std::move(components)),
-      controls_(controls),
+      extra_blocks_(std::move(extra_blocks)),
       ned_(env.earth.origin, env.earth.ellipsoid) {
   env_.validate();
-  controls_.set_state_offset(state_count_);
-  state_count_ += controls_.state_count();
   if (env_.turbulence) {
-    turbulence_offset_ = state_count_;
-    state_count_ += env_.turbulence->state_count();
+    turbulence_ = std::make_unique<TurbulenceBlock>(*env_.turbulence, env_.terrain_height);
   }
   if (!env_.gusts.empty()) {
-    gust_offset_ = state_count_;  // one penetration state per gust (DiscreteGustModel::state_count)
-    state_count_ += static_cast<int>(env_.gusts.size());
+    gusts_ = std::make_unique<GustBlock>(env_.gusts);
   }
-  int component_states = 0;
+  // The layout (class doc): actuators, turbulence, gusts, components, extra blocks.
+  blocks_.push_back(controls_.get());
+  if (turbulence_) {
+    blocks_.push_back(turbulence_.get());
+  }
+  if (gusts_) {
+    blocks_.push_back(gusts_.get());
+  }
+  for (const auto& c : components_) {
+    blocks_.push_back(c.get());
+  }
+  for (const auto& b : extra_blocks_) {
+    blocks_.push_back(b.get());
+  }
+  // A block is laid out by the Model (mutable here only), read-only afterwards.
+  const auto lay_out = [this](StateBlock& b) {
+    b.set_state_offset(state_count_);
+    state_count_ += b.state_count();
+    if (b.state_count() > 0) {
+      rate_blocks_.push_back(&b);
+    }
+  };
+  lay_out(*controls_);
+  if (turbulence_) {
+    lay_out(*turbulence_);
+  }
+  if (gusts_) {
+    lay_out(*gusts_);
+  }
   for (auto& c : components_) {
-    c->set_state_offset(state_count_);
-    state_count_ += c->state_count();
-    component_states += c->state_count();
+    lay_out(*c);
+  }
+  for (auto& b : extra_blocks_) {
+    lay_out(*b);
   }
   if (state_count_ > kMaxStates) {
     // The state vector's storage is inline and fixed (no heap in the step): more states cannot be held.
+    const auto count = [](const auto& blocks) {
+      int n = 0;
+      for (const auto& b : blocks) {
+        n += b->state_count();
+      }
+      return n;
+    };
+    const int others = count(extra_blocks_);
     throw ConfigError(fmt::format(
         "the model has {} states, more than the limit of {} (the state vector's fixed storage): {} rigid-body, "
-        "{} actuator, {} turbulence, {} discrete-gust (one per gust), {} component (e.g. rotor speeds); use fewer "
+        "{} actuator, {} turbulence, {} discrete-gust (one per gust), {} component (e.g. rotor speeds){}; use fewer "
         "gusts or propulsion units with rotor dynamics",
-        state_count_, kMaxStates, static_cast<int>(StateIndex::kRigidBodyCount), controls_.state_count(),
-        env_.turbulence ? env_.turbulence->state_count() : 0, env_.gusts.size(), component_states));
+        state_count_, kMaxStates, static_cast<int>(StateIndex::kRigidBodyCount), controls_->state_count(),
+        turbulence_ ? turbulence_->state_count() : 0, gusts_ ? gusts_->state_count() : 0, count(components_),
+        others > 0 ? fmt::format(", {} other", others) : std::string()));
   }
   const Geodetic& o = env_.earth.origin;
   north_per_lat_ = calc_meridian_radius(o.lat, env_.earth.ellipsoid) + o.h;
   east_per_lon_ = (calc_prime_vertical_radius(o.lat, env_.earth.ellipsoid) + o.h) * std::cos(o.lat);
   lat_per_north_ = 1.0 / north_per_lat_;
   lon_per_east_ = east_per_lon_ > 0.0 ? 1.0 / east_per_lon_ : 0.0;
-  // Only the components, the turbulence and the gusts read the air and the deflections (a reader
-  // added to calc_derivative must be counted here too).
-  const bool reads_air = !components_.empty() || env_.turbulence.has_value() || !env_.gusts.empty();
+  // Only the components, the turbulence, the gusts and the extra blocks read the air and the
+  // deflections; the actuators' rates read x and u only.
+  const bool reads_air = !components_.empty() || turbulence_ || gusts_ || !extra_blocks_.empty();
   derivative_detail_ = reads_air ? FlightConditionDetail::dynamics : FlightConditionDetail::rigid_body;
 }
 
 std::vector<std::string> Model::state_names() const {
   std::vector<std::string> names = rigid_body_state_names(env_.earth.kind);
-  for (auto& n : controls_.state_names()) {
-    names.push_back(std::move(n));
-  }
-  if (env_.turbulence) {
-    for (auto& n : env_.turbulence->state_names()) {
-      names.push_back(std::move(n));
-    }
-  }
-  for (std::size_t i = 0; i < env_.gusts.size(); ++i) {
-    names.push_back("gust" + std::to_string(i) + "_x_m");  // DiscreteGustModel's gust_x_m, numbered
-  }
-  for (const auto& c : components_) {
-    for (auto& n : c->state_names()) {
+  for (const StateBlock* b : blocks_) {
+    for (auto& n : b->state_names()) {
       names.push_back(std::move(n));
     }
   }
@@ -87,25 +111,17 @@ std::vector<std::string> Model::state_names() const {
 FlightCondition Model::calc_flight_condition(double t, const StateVector& x, const Controls& u,
                                              FlightConditionDetail detail) const {
   FlightCondition fc;
-  fill_flight_condition(t, x, u, detail, fc, nullptr, nullptr);
+  fill_flight_condition(t, x, u, detail, fc);
   return fc;
 }
 
 UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x, const Controls& u,
-                                                 FlightConditionDetail detail, FlightCondition& fc, StateVector* xdot,
-                                                 TurbulenceHold* hold) const {
+                                                 FlightConditionDetail detail, FlightCondition& fc) const {
   const bool rigid_body_only = detail == FlightConditionDetail::rigid_body;
   if (rigid_body_only) {
     fc = FlightCondition{};  // what the detail leaves out at its defaults (a bare body: cheap)
-    if (xdot != nullptr) {
-      controls_.calc_state_derivative(x, u, *xdot);
-    }
   } else {
-    if (xdot != nullptr) {
-      controls_.calc_deflections_and_rates(x, u, fc.deflections, *xdot);
-    } else {
-      fc.deflections = controls_.calc_deflections(x, u);
-    }
+    fc.deflections = controls_->calc_deflections(x, u);
   }
   fc.t = t;
   // The products below read these locals, not the fields just stored (a store read back at
@@ -174,30 +190,20 @@ UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x,
     fc.v_AB_B -= R_NB.transpose() * v_NA_N;
   }
   fc.mean_airspeed = fc.v_AB_B.norm();
-  if (env_.turbulence) {
-    // Shaped with the mean airspeed, never with one that already contains the gust.
-    const double h_agl = fc.geo.h - env_.terrain_height;
-    const double* x_turb = x.data() + turbulence_offset_;
-    if (xdot != nullptr) {
-      if (!hold->set) {
-        hold->coefficients = env_.turbulence->calc_coefficients(fc.mean_airspeed, h_agl);
-        hold->set = true;
-      }
-      fc.gust = env_.turbulence->calc_gust_and_state_derivative(x_turb, hold->noise, hold->coefficients,
-                                                                xdot->data() + turbulence_offset_);
-    } else {
-      fc.gust = env_.turbulence->calc_gust(x_turb, fc.mean_airspeed, h_agl);
-    }
+  if (turbulence_) {
+    fc.gust = turbulence_->calc_gust(x);
     fc.v_AB_B -= fc.gust.v_B;
     fc.w_AB_B -= fc.gust.w_B;
   } else {
     fc.gust = Gust{};
   }
   // Discrete gusts: functions of their penetration distances, added to the turbulence's gust.
-  for (std::size_t i = 0; i < env_.gusts.size(); ++i) {
-    const Vec3 v_gust_B = env_.gusts[i].calc_gust_B(x[gust_offset_ + static_cast<int>(i)]);
-    fc.gust.v_B += v_gust_B;
-    fc.v_AB_B -= v_gust_B;
+  if (gusts_) {
+    for (std::size_t i = 0; i < gusts_->size(); ++i) {
+      const Vec3 v_gust_B = gusts_->calc_gust_B(i, x);
+      fc.gust.v_B += v_gust_B;
+      fc.v_AB_B -= v_gust_B;
+    }
   }
   fc.air = calc_air_data(fc.v_AB_B);
   fc.qbar = 0.5 * fc.atmosphere.density * fc.air.airspeed * fc.air.airspeed;
@@ -217,31 +223,34 @@ Wrench Model::calc_total_wrench(const FlightCondition& fc, const Controls& u, co
   return total;
 }
 
-void Model::calc_derivative(double t, const StateVector& x, const Controls& u, const std::array<double, 6>& noise,
-                            StateVector& xdot) const {
-  DerivativeWorkspace ws;  // hold not set: the coefficients of this evaluation's mean airspeed and height
-  ws.turbulence.noise = noise;
-  calc_derivative(t, x, u, ws, xdot);
+void Model::calc_derivative(double t, const StateVector& x, const Controls& u, const StepInputs& in,
+                            StateVector& xdot, DerivativeData* data) const {
+  if (data == nullptr) {
+    DerivativeData local;
+    calc_derivative(t, x, u, in, xdot, &local);
+    return;
+  }
+  FlightCondition& fc = data->fc_;
+  fill_flight_condition(t, x, u, derivative_detail_, fc);
+  const Wrench w = calc_total_wrench(fc, u, x);
+  RigidBodyInputs rb;
+  rb.F_Bo_B = w.F_B;
+  rb.M_Bo_B = w.M_B;
+  rb.gravity = fc.gravity;
+  calc_rigid_body_derivative(body_, env_.earth, x, fc.R_XB, rb, xdot);
+  for (const StateBlock* b : rate_blocks_) {
+    b->calc_state_derivative(fc, u, x, in, xdot);
+  }
 }
 
-void Model::calc_derivative(double t, const StateVector& x, const Controls& u, DerivativeWorkspace& ws,
-                            StateVector& xdot) const {
-  // The flight condition, with the actuator and turbulence-filter rates written on the way.
-  FlightCondition& fc = ws.fc_;
-  fill_flight_condition(t, x, u, derivative_detail_, fc, &xdot, &ws.turbulence);
-  const Wrench w = calc_total_wrench(fc, u, x);
-  RigidBodyInputs in;
-  in.F_Bo_B = w.F_B;
-  in.M_Bo_B = w.M_B;
-  in.gravity = fc.gravity;
-  calc_rigid_body_derivative(body_, env_.earth, x, fc.R_XB, in, xdot);
-  // Penetration distances: flown through the air mass at the mean airspeed (no gust in it).
-  for (std::size_t i = 0; i < env_.gusts.size(); ++i) {
-    xdot[gust_offset_ + static_cast<int>(i)] = env_.gusts[i].calc_state_derivative(t, fc.mean_airspeed);
+StepInputs Model::calc_step_inputs(const FlightCondition& fc, const std::array<double, 6>& noise) const {
+  StepInputs in;
+  in.turbulence_noise = noise;
+  if (turbulence_) {
+    in.turbulence_coefficients = turbulence_->calc_coefficients(fc);
+    in.coefficients_held = true;
   }
-  for (const auto& c : components_) {
-    c->calc_state_derivative(fc, u, x, xdot);
-  }
+  return in;
 }
 
 StateVector Model::make_state(const InitialCondition& ic, const Controls& u) const {
@@ -302,10 +311,10 @@ StateVector Model::make_state(const InitialCondition& ic, const Controls& u) con
 }
 
 void Model::settle_extra_states(double t, const Controls& u, StateVector& x) const {
-  controls_.init_states(u, x);
+  controls_->init_states(u, x);  // first: the flight condition's deflections read the actuators
   const FlightCondition fc = calc_flight_condition(t, x, u, FlightConditionDetail::dynamics);
-  for (const auto& c : components_) {
-    c->init_states(fc, u, x);
+  for (const StateBlock* b : blocks_) {
+    b->settle_states(fc, u, x);
   }
 }
 

@@ -219,7 +219,7 @@ std::array<double, 3> TurbulenceModel::calc_outputs(const double* x_turb) const 
                                                 : VonKarmanLayout::outputs(output_weight_.data(), x_turb);
 }
 
-TurbulenceModel::Coefficients TurbulenceModel::calc_coefficients(double V_mean, double h) const {
+TurbulenceCoefficients TurbulenceModel::calc_coefficients(double V_mean, double h) const {
   // Divisions are few here (this runs once per derivative evaluation or per held step): 1/V, V/L
   // per axis and the precomputed 1/tau_i, pi/(4 b), pi/(3 b).
   const double V = std::max(V_mean, kTurbulenceMinAirspeed);
@@ -227,7 +227,7 @@ TurbulenceModel::Coefficients TurbulenceModel::calc_coefficients(double V_mean, 
   const TurbulenceScales s = calc_scales(h);
   const std::array<double, 3> L = {s.L_u, s.L_v, s.L_w};
   const std::array<double, 3> sigma = {s.sigma_u, s.sigma_v, s.sigma_w};
-  Coefficients k;
+  TurbulenceCoefficients k;
   for (std::size_t a = 0; a < 3; ++a) {
     const Cascade& c = cascades_[a];
     const double T = L[a] * inv_V;
@@ -247,7 +247,7 @@ TurbulenceModel::Coefficients TurbulenceModel::calc_coefficients(double V_mean, 
 }
 
 void TurbulenceModel::calc_rates(const double* x_turb, const std::array<double, 3>& y,
-                                 const std::array<double, 6>& noise, const Coefficients& k, double* xdot_turb) const {
+                                 const std::array<double, 6>& noise, const TurbulenceCoefficients& k, double* xdot_turb) const {
   // cascades: (in - x_i) / (tau_i T), in = sigma sqrt(k T) n for the first state, else the previous
   const std::array<double, 3> drive = {k.input_gain[0] * noise[0], k.input_gain[1] * noise[1],
                                        k.input_gain[2] * noise[2]};
@@ -282,18 +282,16 @@ Gust TurbulenceModel::calc_gust(const double* x_turb, double /*V_mean*/, double 
   return make_gust(x_turb, calc_outputs(x_turb));
 }
 
-Gust TurbulenceModel::calc_gust_and_state_derivative(const double* x_turb, const std::array<double, 6>& noise,
-                                                     const Coefficients& k, double* xdot_turb) const {
-  const std::array<double, 3> y = calc_outputs(x_turb);
-  calc_rates(x_turb, y, noise, k, xdot_turb);
-  return make_gust(x_turb, y);
+void TurbulenceModel::calc_state_derivative(const double* x_turb, const std::array<double, 6>& noise,
+                                            const TurbulenceCoefficients& k, double* xdot_turb) const {
+  calc_rates(x_turb, calc_outputs(x_turb), noise, k, xdot_turb);
 }
 
 TurbulenceStateSpace TurbulenceModel::calc_state_space(double V_mean, double h) const {
   // The same coefficients as the state derivative (calc_rates), as matrices.
   const int n = state_count_;
   TurbulenceStateSpace ss{Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, 6), Eigen::MatrixXd::Zero(6, n)};
-  const Coefficients k = calc_coefficients(V_mean, h);
+  const TurbulenceCoefficients k = calc_coefficients(V_mean, h);
   const auto rate = [&k](int i) { return k.rate[static_cast<std::size_t>(i)]; };
   for (int a = 0; a < 3; ++a) {
     const Cascade& c = cascades_[static_cast<std::size_t>(a)];

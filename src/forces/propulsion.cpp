@@ -124,6 +124,35 @@ MotorPropeller::MotorPropeller(const MotorPropellerParams& params) : p_(params) 
   K_V_over_R_ = K_V_ / p_.resistance;
 }
 
+std::vector<std::string> SimplePropeller::output_names() const {
+  return {"thrust_" + p_.name + "_N", "torque_" + p_.name + "_Nm", "rotor_speed_" + p_.name + "_radps"};
+}
+
+void SimplePropeller::calc_outputs(const FlightCondition& fc, const StateVector& x, double* out) const {
+  (void)x;
+  const PropulsionOperatingPoint op = calc_operating_point(fc);
+  out[0] = op.thrust;
+  out[1] = op.torque;
+  out[2] = op.rotor_speed;
+}
+
+std::vector<std::string> MotorPropeller::output_names() const {
+  std::vector<std::string> names = {"thrust_" + p_.name + "_N", "torque_" + p_.name + "_Nm"};
+  if (!p_.rotor_dynamics) {
+    names.push_back("rotor_speed_" + p_.name + "_radps");
+  }
+  return names;
+}
+
+void MotorPropeller::calc_outputs(const FlightCondition& fc, const StateVector& x, double* out) const {
+  const PropulsionOperatingPoint op = calc_operating_point(fc, x);
+  out[0] = op.thrust;
+  out[1] = op.torque;
+  if (!p_.rotor_dynamics) {
+    out[2] = op.rotor_speed;
+  }
+}
+
 std::vector<std::string> MotorPropeller::state_names() const {
   if (!p_.rotor_dynamics) {
     return {};
@@ -196,8 +225,8 @@ Wrench MotorPropeller::calc_wrench(const FlightCondition& fc, const Controls& u,
 }
 
 void MotorPropeller::calc_state_derivative(const FlightCondition& fc, const Controls& u, const StateVector& x,
-                                           StateVector& xdot) const {
-  (void)u;
+                                           const StepInputs& in, StateVector& xdot) const {
+  (void)u, (void)in;
   if (!p_.rotor_dynamics) {
     return;
   }
@@ -205,7 +234,7 @@ void MotorPropeller::calc_state_derivative(const FlightCondition& fc, const Cont
   xdot[state_offset()] = (op.motor_torque - op.torque) / p_.rotor_inertia;
 }
 
-void MotorPropeller::init_states(const FlightCondition& fc, const Controls& u, StateVector& x) const {
+void MotorPropeller::settle_states(const FlightCondition& fc, const Controls& u, StateVector& x) const {
   (void)u;
   if (p_.rotor_dynamics) {
     x[state_offset()] = calc_rotor_speed_quasi_static(fc);

@@ -53,7 +53,7 @@ std::unique_ptr<ForceComponent> make_propulsion(const PropulsionParams& unit, st
       unit);
 }
 
-Model make_model(const Scenario& s) {
+Model make_model(const Scenario& s, std::vector<std::unique_ptr<StateBlock>> extra_blocks) {
   Environment env;
   env.earth = s.earth;
   env.gravity = make_gravity(s.gravity);
@@ -73,14 +73,15 @@ Model make_model(const Scenario& s) {
     components.push_back(make_propulsion(s.vehicle.propulsion[i], i));
   }
   s.vehicle.controls.validate("vehicle.controls");
-  return Model(RigidBody(s.vehicle.mass), env, std::move(components), ControlSystem(s.vehicle.controls));
+  return Model(RigidBody(s.vehicle.mass), env, std::move(components), ControlSystem(s.vehicle.controls),
+               std::move(extra_blocks));
 }
 
 }  // namespace
 
-Model build_model(const Scenario& scenario) {
+Model build_model(const Scenario& scenario, std::vector<std::unique_ptr<StateBlock>> extra_blocks) {
   try {
-    return make_model(scenario);
+    return make_model(scenario, std::move(extra_blocks));
   } catch (const ConfigError& e) {
     if (scenario.file.empty()) {
       throw;

@@ -1,8 +1,8 @@
 #include "uavdyn/sim/log_columns.hpp"
 
 #include <string>
+#include <utility>
 
-#include "uavdyn/forces/propulsion.hpp"
 #include "uavdyn/math/euler.hpp"
 
 namespace uavdyn {
@@ -19,43 +19,15 @@ constexpr const char* kFixedColumns[] = {
     "gust_w_mps",  "gust_p_dps",    "gust_q_dps",  "gust_r_dps"};
 constexpr int kFixedCount = static_cast<int>(sizeof(kFixedColumns) / sizeof(kFixedColumns[0]));
 
-/// The operating point of a propulsion component; false for the other components.
-bool calc_propulsion_point(const ForceComponent& c, const FlightCondition& fc, const StateVector& x,
-                           PropulsionOperatingPoint& op) {
-  if (const auto* simple = dynamic_cast<const SimplePropeller*>(&c)) {
-    op = simple->calc_operating_point(fc);
-    return true;
-  }
-  if (const auto* motor = dynamic_cast<const MotorPropeller*>(&c)) {
-    op = motor->calc_operating_point(fc, x);
-    return true;
-  }
-  return false;
-}
-
-/// Whether a propulsion unit's rotor speed is one of its states (then logged as that state).
-bool rotor_speed_is_state(const ForceComponent& c) {
-  const auto* motor = dynamic_cast<const MotorPropeller*>(&c);
-  return motor != nullptr && motor->params().rotor_dynamics;
-}
-
-bool is_propulsion(const ForceComponent& c) {
-  return dynamic_cast<const SimplePropeller*>(&c) != nullptr || dynamic_cast<const MotorPropeller*>(&c) != nullptr;
-}
 }  // namespace
 
 std::vector<std::string> log_column_names(const Model& model, const LogOptions& options) {
   std::vector<std::string> names(std::begin(kFixedColumns), std::end(kFixedColumns));
   const std::vector<std::string> states = model.state_names();
   names.insert(names.end(), states.begin() + StateIndex::kRigidBodyCount, states.end());
-  for (const auto& c : model.components()) {
-    if (is_propulsion(*c)) {
-      const std::string n(c->name());
-      names.push_back("thrust_" + n + "_N");
-      names.push_back("torque_" + n + "_Nm");
-      if (!rotor_speed_is_state(*c)) {
-        names.push_back("rotor_speed_" + n + "_radps");
-      }
+  for (const StateBlock* b : model.blocks()) {
+    for (auto& n : b->output_names()) {
+      names.push_back(std::move(n));
     }
   }
   if (options.component_forces) {
@@ -129,15 +101,9 @@ void fill_log_row(const Model& model, const FlightCondition& fc, const StateVect
   for (int i = StateIndex::kRigidBodyCount; i < model.state_count(); ++i) {
     row[k++] = x[i];
   }
-  for (const auto& c : model.components()) {
-    PropulsionOperatingPoint op;
-    if (calc_propulsion_point(*c, fc, x, op)) {
-      row[k++] = op.thrust;
-      row[k++] = op.torque;
-      if (!rotor_speed_is_state(*c)) {
-        row[k++] = op.rotor_speed;
-      }
-    }
+  for (const StateBlock* b : model.blocks()) {
+    b->calc_outputs(fc, x, row + k);
+    k += b->output_count();
   }
   if (options.component_forces) {
     for (const auto& c : model.components()) {

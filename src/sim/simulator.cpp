@@ -5,52 +5,12 @@
 #include <fmt/format.h>
 
 #include "uavdyn/core/error.hpp"
-#include "uavdyn/env/turbulence.hpp"
 #include "uavdyn/sim/integrators.hpp"
+#include "uavdyn/sim/step_core.hpp"
 
 namespace uavdyn {
 
-const char* to_string(StopReason reason) {
-  switch (reason) {
-    case StopReason::completed:
-      return "completed";
-    case StopReason::ground:
-      return "ground";
-    case StopReason::nonfinite:
-      return "nonfinite";
-    case StopReason::integrator_failure:
-      return "integrator_failure";
-    case StopReason::atmosphere_range:
-      return "atmosphere_range";
-    case StopReason::interrupted:
-      return "interrupted";
-  }
-  return "unknown";
-}
-
 namespace {
-
-/// Bisection on (t0, t1] for the first time the height falls below `ground`, given the state at
-/// any time of the interval; 60 halvings reach the resolution of double.
-template <class StateAt>
-double find_ground_crossing(const Model& model, double t0, double t1, double ground, StateAt&& state_at,
-                            StateVector& x_out) {
-  double lo = t0, hi = t1;
-  for (int i = 0; i < 60 && hi - lo > 0.0; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    if (mid <= lo || mid >= hi) {
-      break;
-    }
-    state_at(mid, x_out);
-    if (model.calc_flight_condition(mid, x_out, FlightConditionDetail::dynamics).geo.h < ground) {
-      hi = mid;
-    } else {
-      lo = mid;
-    }
-  }
-  state_at(hi, x_out);
-  return hi;
-}
 
 /// The parts of a run shared by both integrators: sampling, stop checks and progress.
 class RunMonitor {
@@ -91,19 +51,12 @@ class RunMonitor {
   /// for a reason other than the ground.
   bool state_is_usable(double t, const StateVector& x) {
     if (!x.allFinite()) {
-      const auto names = model_.state_names();
-      int i = 0;
-      while (i < x.size() && std::isfinite(x[i])) {
-        ++i;
-      }
-      stop(StopReason::nonfinite, t, fmt::format("the state became non-finite at t = {} s ({} = {})", t,
-                                                 names[static_cast<size_t>(i)], x[i]));
+      stop(StopReason::nonfinite, t, nonfinite_stop_message(model_, x, t));
       return false;
     }
     const FlightCondition fc = model_.calc_flight_condition(t, x, FlightConditionDetail::dynamics);
     if (fc.atmosphere.out_of_range) {
-      stop(StopReason::atmosphere_range, t,
-           fmt::format("h = {:.1f} m left the atmosphere model's valid range at t = {} s", fc.geo.h, t));
+      stop(StopReason::atmosphere_range, t, atmosphere_stop_message(fc.geo.h, t));
       return false;
     }
     return true;
@@ -142,10 +95,7 @@ class RunMonitor {
     return result_;
   }
 
-  void ground_stop(double t) {
-    stop(StopReason::ground, t,
-         fmt::format("reached the ground (h < {} m) at t = {:.6f} s", s_.ground_height, t));
-  }
+  void ground_stop(double t) { stop(StopReason::ground, t, ground_stop_message(s_.ground_height, t)); }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -161,68 +111,65 @@ class RunMonitor {
   double last_emitted_ = -1.0;
 };
 
+/// RK4 on the stepping core. The time rule: t = t_anchor + n h, where t_anchor is the last output
+/// time that a step landed on; a step that would reach or pass the next output time (within 1e-9 h)
+/// is shortened or lengthened to land on it exactly, and the count restarts there. So a run whose
+/// output interval is a multiple of h takes duration / h steps, with no drift from summing h.
 SimResult run_rk4(const Model& model, const StateVector& x0, const SimSettings& s, const ControlSchedule& controls,
                   RunMonitor& mon) {
   Controls u = controls ? controls(0.0) : Controls{};
-  DerivativeWorkspace dws;  // the turbulence's noise and filter coefficients, held over each step
-  TurbulenceNoise noise_source(s.seed);
-  const bool turbulent = model.has_turbulence();
-  const auto f = [&](double t, const StateVector& x, StateVector& xdot) { model.calc_derivative(t, x, u, dws, xdot); };
-  Rk4Workspace ws;
-  double t = 0.0;
-  StateVector x = x0;
-  StateVector x_prev = x0;
-  mon.emit(t, x, u);
-  while (t < s.duration) {
-    if (mon.interrupted(t)) {
-      return mon.finish(t, x, u);
+  StepCoreSettings cs;
+  cs.stop_at_ground = s.stop_at_ground;
+  cs.ground_height = s.ground_height;
+  cs.seed = s.seed;
+  StepCore core(model, cs);
+  core.reset(x0, 0.0, u);
+  mon.emit(0.0, x0, u);
+  double t_anchor = 0.0;
+  long n = 0;  // steps since t_anchor
+  while (core.t() < s.duration) {
+    if (mon.interrupted(core.t())) {
+      return mon.finish(core.t(), core.x(), u);
     }
     const double t_out = std::min(mon.next_output_time(), s.duration);
-    double h = std::min(s.step, t_out - t);
-    const bool lands_on_output = t + h >= t_out - 1e-9 * s.step;
+    double t_next = t_anchor + static_cast<double>(n + 1) * s.step;
+    double h = s.step;
+    const bool lands_on_output = t_next >= t_out - 1e-9 * s.step;
     if (lands_on_output) {
-      h = t_out - t;
+      t_next = t_out;
+      h = t_out - core.t();
     }
-    const double t_prev = t;
-    x_prev = x;
     if (controls) {
-      u = controls(t);
+      u = controls(core.t());
     }
-    if (turbulent) {
-      dws.turbulence.start_step(noise_source.draw(h));
+    const long before = core.steps();
+    const bool going = core.step(h, t_next, u);
+    if (core.steps() > before) {
+      mon.count_step(core.t());
     }
-    if (rk4_step(f, t, x, h, ws) != StepStatus::ok) {
-      mon.state_is_usable(t_prev + h, ws.x_tmp);
-      return mon.finish(t_prev, x_prev, u);
-    }
-    normalize_attitude(x);
-    t = lands_on_output ? t_out : t;
-    mon.count_step(t);
-    if (!mon.state_is_usable(t, x)) {
-      return mon.finish(t, x, u);
-    }
-    if (mon.below_ground(t, x)) {
-      const auto state_at = [&](double tau, StateVector& out) {
-        out = x_prev;
-        double tt = t_prev;
-        rk4_step(f, tt, out, tau - t_prev, ws);
-        normalize_attitude(out);
-      };
-      t = find_ground_crossing(model, t_prev, t, s.ground_height, state_at, x);
-      mon.ground_stop(t);
-      return mon.finish(t, x, u);
+    if (!going) {
+      mon.stop(core.reason(), core.stop_time(), core.message());
+      return mon.finish(core.t(), core.x(), u);
     }
     if (lands_on_output) {
-      mon.emit(t, x, u);
+      t_anchor = t_out;
+      n = 0;
+      mon.emit(core.t(), core.x(), u);
+    } else {
+      ++n;
     }
   }
-  return mon.finish(t, x, u);
+  return mon.finish(core.t(), core.x(), u);
 }
 
 SimResult run_dp45(const Model& model, const StateVector& x0, const SimSettings& s, const ControlSchedule& controls,
                    RunMonitor& mon) {
   Controls u = controls ? controls(0.0) : Controls{};
-  const auto f = [&](double t, const StateVector& x, StateVector& xdot) { model.calc_derivative(t, x, u, xdot); };
+  DerivativeData data = model.make_data();
+  const StepInputs no_noise;  // DP45 flies without turbulence (simulate refuses it)
+  const auto f = [&](double t, const StateVector& x, StateVector& xdot) {
+    model.calc_derivative(t, x, u, no_noise, xdot, &data);
+  };
   DormandPrince45Settings ds;
   ds.rtol = s.rtol;
   ds.atol = s.atol;

@@ -210,7 +210,7 @@ Outputs evaluate(const PublishedCase& c) {
     out.prop = prop->calc_operating_point(out.fc, x);
   }
   out.xdot = StateVector::Zero(model.state_count());
-  model.calc_derivative(0.0, x, c.delta, out.xdot);
+  model.calc_derivative(0.0, x, c.delta, StepInputs{}, out.xdot);
   return out;
 }
 

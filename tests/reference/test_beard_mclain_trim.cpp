@@ -66,7 +66,7 @@ StateVector published_state(const Model& m) {
 TEST(BeardMcLainTrim, ModelGivesThePublishedResidualsAtThePublishedTrim) {
   const Model m = book_aerosonde();
   StateVector xdot(m.state_count());
-  m.calc_derivative(0.0, published_state(m), kTrimInput, xdot);
+  m.calc_derivative(0.0, published_state(m), kTrimInput, StepInputs{}, xdot);
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(xdot[StateIndex::kVelocity + i], kPublishedResidual[i], 1e-11) << "axis " << i;
     EXPECT_NEAR(xdot[StateIndex::kRates + i], kPublishedResidual[3 + i], 1e-11) << "axis " << i;
@@ -97,7 +97,7 @@ TEST(BeardMcLainTrim, TrimIsThePublishedTrimCorrectedByItsResidual) {
     StateVector xdot(m.state_count());
     const Controls u{v[static_cast<int>(TrimVariable::elevator)], v[static_cast<int>(TrimVariable::aileron)],
                      v[static_cast<int>(TrimVariable::rudder)], v[static_cast<int>(TrimVariable::throttle)], 0.0};
-    m.calc_derivative(0.0, x, u, xdot);
+    m.calc_derivative(0.0, x, u, StepInputs{}, xdot);
     Eigen::Matrix<double, 6, 1> a;
     a << xdot.segment<3>(StateIndex::kVelocity), xdot.segment<3>(StateIndex::kRates);
     return a;

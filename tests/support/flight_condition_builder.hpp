@@ -3,7 +3,7 @@
 // test program's include path).
 #include <cmath>
 
-#include "uavdyn/dynamics/flight_condition.hpp"
+#include "uavdyn/vocabulary/flight_condition.hpp"
 
 namespace uavdyn::test {
 

@@ -7,9 +7,9 @@
 #include <Eigen/Dense>
 #include <string>
 #include <vector>
-#include "uavdyn/dynamics/controls.hpp"
+#include "uavdyn/vocabulary/controls.hpp"
 #include "uavdyn/dynamics/model.hpp"
-#include "uavdyn/dynamics/state_vector.hpp"
+#include "uavdyn/vocabulary/state_vector.hpp"
 
 namespace uavdyn {
 

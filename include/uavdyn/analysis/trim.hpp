@@ -12,9 +12,9 @@
 #include <string>
 #include <string_view>
 #include <vector>
-#include "uavdyn/dynamics/controls.hpp"
+#include "uavdyn/vocabulary/controls.hpp"
 #include "uavdyn/dynamics/model.hpp"
-#include "uavdyn/dynamics/state_vector.hpp"
+#include "uavdyn/vocabulary/state_vector.hpp"
 
 namespace uavdyn {
 

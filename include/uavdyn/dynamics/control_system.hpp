@@ -11,8 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "uavdyn/dynamics/controls.hpp"
-#include "uavdyn/dynamics/state_vector.hpp"
+#include "uavdyn/vocabulary/controls.hpp"
+#include "uavdyn/vocabulary/state_block.hpp"
+#include "uavdyn/vocabulary/state_vector.hpp"
 
 namespace uavdyn {
 
@@ -52,29 +53,31 @@ struct ControlSystemParams {
 /// Names of the physical surfaces of a mixer, throttle last ("elevator", ..., "throttle").
 std::vector<std::string> surface_names(MixerKind mixer);
 
-/// The control system, built once and immutable. Its states are the positions of the actuators
-/// that have a lag (time_constant > 0), in surface order, starting at state_offset().
-class ControlSystem {
+/// The control system, built once and immutable: the state block of the actuators. Its states are
+/// the positions of the actuators that have a lag (time_constant > 0), in surface order, starting
+/// at state_offset(); they settle at the limited commands (TrimRule::steady).
+class ControlSystem final : public StateBlock {
  public:
   static constexpr int kMaxSurfaces = 5;
 
   explicit ControlSystem(const ControlSystemParams& params = {});
 
-  int state_count() const { return state_count_; }
+  std::string_view name() const override { return "actuators"; }
+  int state_count() const override { return state_count_; }
   /// "act_<surface>_rad" (or "act_throttle") for each lagged actuator.
-  std::vector<std::string> state_names() const;
-  void set_state_offset(int offset) { offset_ = offset; }
-  int state_offset() const { return offset_; }
+  std::vector<std::string> state_names() const override;
 
   /// Effective deflections from the state (lagged actuators) and the commands (the others).
   Deflections calc_deflections(const StateVector& x, const Controls& u) const;
   /// Actuator rates into xdot.
   void calc_state_derivative(const StateVector& x, const Controls& u, StateVector& xdot) const;
-  /// Both at once, with the commands mixed once: the effective deflections into d, and the
-  /// actuator rates into xdot (the derivative evaluation's form; equal to the two calls above).
-  void calc_deflections_and_rates(const StateVector& x, const Controls& u, Deflections& d, StateVector& xdot) const;
+  /// The block's form of the actuator rates (reads only x and u).
+  void calc_state_derivative(const FlightCondition& fc, const Controls& u, const StateVector& x,
+                             const StepInputs& in, StateVector& xdot) const override;
   /// Initial actuator states: each at its limited command (a settled actuator).
   void init_states(const Controls& u, StateVector& x) const;
+  /// The block's form of init_states.
+  void settle_states(const FlightCondition& fc, const Controls& u, StateVector& x) const override;
 
   const ControlSystemParams& params() const { return params_; }
 
@@ -96,7 +99,6 @@ class ControlSystem {
   std::array<double, kMaxSurfaces> inv_tau_{};     // 1 / time_constant of the lagged actuators
   std::array<double, kMaxSurfaces> rate_limit_{};  // their rate limits
   int state_count_ = 0;
-  int offset_ = -1;
 };
 
 }  // namespace uavdyn

@@ -11,7 +11,7 @@
 #include "uavdyn/env/atmosphere.hpp"
 #include "uavdyn/env/discrete_gust.hpp"
 #include "uavdyn/env/gravity.hpp"
-#include "uavdyn/env/turbulence.hpp"
+#include "uavdyn/env/turbulence_model.hpp"
 #include "uavdyn/env/wind.hpp"
 
 namespace uavdyn {

@@ -1,7 +1,6 @@
 #pragma once
 /// @file
-/// A flight model: a rigid vehicle with its force components, in an environment. Built once,
-/// immutable; its derivative function is pure and allocation-free.
+/// A flight model: a rigid vehicle with its force components and state blocks, in an environment.
 
 #include <array>
 #include <memory>
@@ -9,14 +8,18 @@
 #include <vector>
 
 #include "uavdyn/dynamics/control_system.hpp"
-#include "uavdyn/dynamics/controls.hpp"
 #include "uavdyn/dynamics/environment.hpp"
-#include "uavdyn/dynamics/flight_condition.hpp"
+#include "uavdyn/dynamics/gust_block.hpp"
 #include "uavdyn/dynamics/initial_condition.hpp"
 #include "uavdyn/dynamics/rigid_body.hpp"
 #include "uavdyn/dynamics/state.hpp"
+#include "uavdyn/dynamics/turbulence_block.hpp"
 #include "uavdyn/forces/force_component.hpp"
 #include "uavdyn/frames/ned.hpp"
+#include "uavdyn/vocabulary/controls.hpp"
+#include "uavdyn/vocabulary/flight_condition.hpp"
+#include "uavdyn/vocabulary/state_block.hpp"
+#include "uavdyn/vocabulary/step_inputs.hpp"
 
 namespace uavdyn {
 
@@ -31,33 +34,12 @@ enum class FlightConditionDetail {
   full,      ///< also p_NoBo_N, v_NB_N, w_NB_B and local_gravity for the logs
 };
 
-/// The turbulence input of one fixed integration step: the white noise, drawn once per step, and
-/// the shaping filters' coefficients (TurbulenceModel::Coefficients), which the step's first
-/// derivative evaluation sets from its mean airspeed and height and the step's later evaluations
-/// reuse. RK4's first evaluation is at the start of the step, so the coefficients are those of the
-/// step's start, held over the step with the noise as a discrete-time turbulence model holds them
-/// over a frame (docs/models.md, "Turbulence in the equations of motion"). Call start_step before
-/// each step.
-struct TurbulenceHold {
-  std::array<double, 6> noise{};               ///< unit-intensity white noise held over the step
-  TurbulenceModel::Coefficients coefficients;  ///< valid when `set`
-  bool set = false;                            ///< false: the next evaluation sets the coefficients
-
-  void start_step(const std::array<double, 6>& step_noise) {
-    noise = step_noise;
-    set = false;
-  }
-};
-
-/// What a fixed-step integration keeps from one derivative evaluation to the next: the turbulence
-/// input held over each step, and the flight condition that every evaluation writes in place, so
-/// that none constructs and default-initializes a new one (those stores were about 5 % of an
-/// Aerosonde RK4 step). Every evaluation writes every field of it, so that it may be reused for another
-/// model or after any earlier use. One per integration (not shared between threads).
-class DerivativeWorkspace {
+/// Scratch of the derivative evaluation, made by the model (Model::make_data): the flight
+/// condition that each evaluation writes in place, so that none constructs and default-initializes
+/// a new one. Every evaluation writes every field, so nothing needs resetting between steps, and
+/// one may serve any model. One per integration (not shared between threads).
+class DerivativeData {
  public:
-  TurbulenceHold turbulence;  ///< call turbulence.start_step before each step (with turbulence)
-
   /// The flight condition of the last evaluation (at its stage's t and x, not the step's end), at
   /// the model's derivative detail (FlightConditionDetail::rigid_body or dynamics; the fields that
   /// the detail leaves out are at their defaults).
@@ -65,18 +47,35 @@ class DerivativeWorkspace {
 
  private:
   friend class Model;
+  DerivativeData() = default;
   FlightCondition fc_;
 };
 
+/// A flight model: a rigid vehicle with its force components and state blocks, in an environment.
+///
+/// What it models: the Newton-Euler equations of a rigid body in body axes over the flat Earth
+/// (state frame N) or the rotating WGS-84 Earth (state frame E), with quaternion attitude
+/// (docs/models.md, "Equations of motion"), driven by the sum of its force components' wrenches
+/// about Bo in B plus gravity. Inputs: the time t (s), the state x, the control commands u and the
+/// step's held inputs (StepInputs: turbulence noise and coefficients). Output: dx/dt.
+///
+/// State layout: the 13 rigid-body states (dynamics/state.hpp), then the state blocks in order:
+/// the actuators (ControlSystem), the turbulence filters (TurbulenceBlock), the discrete gusts
+/// (GustBlock), each force component's own states, then the extra blocks given to the
+/// constructor. The layout is fixed when the model is built; blocks() lists it, and names, trim
+/// conditions, initial values and log columns follow from the blocks (vocabulary/state_block.hpp).
+///
+/// Built once, immutable, movable; calc_derivative is pure (its only scratch is the caller's
+/// DerivativeData) and does not allocate, look up strings or do I/O.
 class Model {
  public:
-  /// Takes ownership of the components. The extra states follow the 13 rigid-body states: first
-  /// the control system's actuators, then each component's, in order. Validates the environment
-  /// (throws ConfigError).
+  /// Takes ownership of the components and the extra blocks and lays out their states (see the
+  /// class doc). Validates the environment, and throws ConfigError when the states exceed
+  /// kMaxStates.
   Model(const RigidBody& body, const Environment& env, std::vector<std::unique_ptr<ForceComponent>> components,
-        const ControlSystem& controls = ControlSystem{});
+        const ControlSystem& controls = ControlSystem{}, std::vector<std::unique_ptr<StateBlock>> extra_blocks = {});
 
-  /// Number of states: 13 plus the actuators' and the components' extra states.
+  /// Number of states: 13 plus the blocks' states.
   int state_count() const { return state_count_; }
   /// Names of all states in vector order, with units.
   std::vector<std::string> state_names() const;
@@ -85,7 +84,10 @@ class Model {
   const Environment& environment() const { return env_; }
   const LocalNed& local_ned() const { return ned_; }
   const std::vector<std::unique_ptr<ForceComponent>>& components() const { return components_; }
-  const ControlSystem& control_system() const { return controls_; }
+  const ControlSystem& control_system() const { return *controls_; }
+  /// Every state block in layout order, including those without states (components with log
+  /// outputs only); each block's states start at its state_offset().
+  const std::vector<const StateBlock*>& blocks() const { return blocks_; }
 
   /// Derived quantities at (t, x) with commands u: position, attitude, atmosphere, wind triangle,
   /// gravity, effective deflections.
@@ -102,52 +104,58 @@ class Model {
   Wrench calc_total_wrench(const FlightCondition& fc, const Controls& u, const StateVector& x,
                            Wrench* per_component = nullptr) const;
 
-  /// dx/dt at (t, x) with controls u and the turbulence's white-noise samples (unit intensity,
-  /// held over the step; ignored without turbulence): rigid-body equations plus the extra states.
-  /// Pure, allocation-free, no string look-up, no I/O.
-  void calc_derivative(double t, const StateVector& x, const Controls& u, const std::array<double, 6>& noise,
-                       StateVector& xdot) const;
-  /// The same without turbulence noise (the filters then decay).
-  void calc_derivative(double t, const StateVector& x, const Controls& u, StateVector& xdot) const {
-    calc_derivative(t, x, u, std::array<double, 6>{}, xdot);
-  }
-  /// The same in a fixed-step simulation: the noise and the filters' coefficients of
-  /// ws.turbulence, set by the step's first evaluation when not yet set (TurbulenceHold), and the
-  /// flight condition written in ws. Without turbulence it equals the noise form.
-  void calc_derivative(double t, const StateVector& x, const Controls& u, DerivativeWorkspace& ws,
-                       StateVector& xdot) const;
+  /// Scratch for calc_derivative.
+  DerivativeData make_data() const { return DerivativeData{}; }
+
+  /// dx/dt at (t, x) with the controls u and the step's held inputs `in`: the rigid-body equations
+  /// plus every block's rates. `in` = StepInputs{} is the derivative without turbulence noise, with
+  /// the filters' coefficients of this evaluation (trim, linearization). Pure, allocation-free, no
+  /// string look-up, no I/O.
+  /// @param data scratch from make_data(), which then holds the evaluation's flight condition; a
+  ///        repeated caller (an integrator) passes one to spare the construction of a flight
+  ///        condition per evaluation; null: scratch on the stack.
+  void calc_derivative(double t, const StateVector& x, const Controls& u, const StepInputs& in, StateVector& xdot,
+                       DerivativeData* data = nullptr) const;
+
+  /// The inputs that a fixed step of the turbulence noise `noise` holds, starting at the flight
+  /// condition fc (at least FlightConditionDetail::dynamics): the noise and the filters' coefficients
+  /// of fc's mean airspeed and height above ground (docs/models.md, "Turbulence in the equations of
+  /// motion"). Without turbulence, the noise alone (ignored).
+  StepInputs calc_step_inputs(const FlightCondition& fc, const std::array<double, 6>& noise) const;
 
   /// True when the environment has continuous turbulence (the simulator then draws noise).
-  bool has_turbulence() const { return env_.turbulence.has_value(); }
+  bool has_turbulence() const { return turbulence_ != nullptr; }
   /// Index of the first turbulence filter state (valid when has_turbulence()).
-  int turbulence_offset() const { return turbulence_offset_; }
+  int turbulence_offset() const { return turbulence_ ? turbulence_->state_offset() : -1; }
   /// Index of the first discrete-gust penetration state (gust i at gust_offset() + i; valid when
   /// environment().gusts is not empty).
-  int gust_offset() const { return gust_offset_; }
+  int gust_offset() const { return gusts_ ? gusts_->state_offset() : -1; }
 
-  /// State vector from an initial condition; the actuators start settled at the commands u, the
-  /// components' extra states at their steady values (settle_extra_states), the turbulence
-  /// filters at 0.
+  /// State vector from an initial condition; the blocks' states start settled at the commands u
+  /// (settle_extra_states): the actuators at the limited commands, rotor speeds at their balance,
+  /// the turbulence filters at 0.
   StateVector make_state(const InitialCondition& ic, const Controls& u = Controls{}) const;
-  /// Sets the actuator states of x to the limited commands u and each component's extra states
-  /// to their steady values at (t, x, u) (ForceComponent::init_states); leaves the rest of x.
+  /// Sets the actuator states of x to the limited commands u, then every block's states to their
+  /// steady values at (t, x, u) (StateBlock::settle_states); leaves the rest of x.
   void settle_extra_states(double t, const Controls& u, StateVector& x) const;
 
  private:
   RigidBody body_;
   Environment env_;
+  // The blocks are on the heap so that blocks_ stays valid when the Model moves.
+  std::unique_ptr<ControlSystem> controls_;
+  std::unique_ptr<TurbulenceBlock> turbulence_;  // null without turbulence
+  std::unique_ptr<GustBlock> gusts_;             // null without discrete gusts
   std::vector<std::unique_ptr<ForceComponent>> components_;
-  ControlSystem controls_;
+  std::vector<std::unique_ptr<StateBlock>> extra_blocks_;
+  std::vector<const StateBlock*> blocks_;       // all, in layout order
+  std::vector<const StateBlock*> rate_blocks_;  // those with states, in layout order
   LocalNed ned_;
   int state_count_ = StateIndex::kRigidBodyCount;
-  int turbulence_offset_ = -1;
-  int gust_offset_ = -1;
   /// calc_flight_condition into fc, writing every field (fc may hold an earlier evaluation's
-  /// values). With xdot and hold (the derivative evaluation) it also writes the actuator and
-  /// turbulence-filter rates, which share the mixed commands and the filter outputs with the
-  /// deflections and the gust; both null for the flight condition alone.
+  /// values).
   void fill_flight_condition(double t, const StateVector& x, const Controls& u, FlightConditionDetail detail,
-                             FlightCondition& fc, StateVector* xdot, TurbulenceHold* hold) const;
+                             FlightCondition& fc) const;
 
   // Flat-Earth mapping of north/east to latitude/longitude at No (docs/models.md), and its inverse.
   double north_per_lat_ = 1.0;

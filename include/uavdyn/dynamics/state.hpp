@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "uavdyn/dynamics/earth_model.hpp"
-#include "uavdyn/dynamics/state_vector.hpp"
+#include "uavdyn/vocabulary/state_vector.hpp"
 #include "uavdyn/math/types.hpp"
 
 namespace uavdyn {

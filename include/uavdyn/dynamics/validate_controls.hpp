@@ -11,7 +11,7 @@
 #include <string>
 #include <string_view>
 
-#include "uavdyn/dynamics/controls.hpp"
+#include "uavdyn/vocabulary/controls.hpp"
 
 namespace uavdyn {
 

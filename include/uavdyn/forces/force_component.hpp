@@ -1,55 +1,36 @@
 #pragma once
 /// @file
 /// The interface of a force and moment model (aerodynamics, a propeller, later landing gear).
-/// A component is built once from validated parameters and is immutable: it computes its wrench at
-/// its own point and returns it shifted to Bo. A component with dynamics of its own (actuator lag,
-/// motor speed) declares extra states; it never keeps them inside itself (CONVENTIONS).
 
-#include <string>
 #include <string_view>
-#include <vector>
 
-#include "uavdyn/dynamics/controls.hpp"
-#include "uavdyn/dynamics/flight_condition.hpp"
-#include "uavdyn/dynamics/state_vector.hpp"
 #include "uavdyn/forces/wrench.hpp"
+#include "uavdyn/vocabulary/controls.hpp"
+#include "uavdyn/vocabulary/flight_condition.hpp"
+#include "uavdyn/vocabulary/state_block.hpp"
+#include "uavdyn/vocabulary/state_vector.hpp"
 
 namespace uavdyn {
 
-class ForceComponent {
+/// A force and moment model: one part of the airframe (its aerodynamics, a propulsion unit) that
+/// computes its wrench at its own point and returns it shifted to Bo, in B.
+///
+/// Inputs: the flight condition of the evaluation (position, attitude, air data, atmosphere and
+/// the effective deflections after the mixer and the actuators), the control commands and the
+/// state vector. Output: a Wrench about Bo in B (gravity is not a component: the rigid-body
+/// equations add it). A component is built once from validated parameters and is immutable.
+///
+/// A component is a StateBlock: one with dynamics of its own (a rotor's speed) declares states,
+/// their rates, their steady values and its log outputs (thrust, torque) through that interface,
+/// and never keeps them inside itself (CONVENTIONS). The Model lays the components' states out
+/// after the actuators', the turbulence's and the gusts' and sums the wrenches in component order.
+class ForceComponent : public StateBlock {
  public:
-  virtual ~ForceComponent() = default;
-
-  /// Short name used in logs ("aero", "prop1").
-  virtual std::string_view name() const = 0;
-
   /// Force and moment about Bo, in B. Must not allocate, look up strings or do I/O.
   /// @param fc the flight condition at this time
   /// @param u the control commands
-  /// @param x the whole state vector (extra states at the offset given by set_state_offset)
+  /// @param x the whole state vector (own states at state_offset())
   virtual Wrench calc_wrench(const FlightCondition& fc, const Controls& u, const StateVector& x) const = 0;
-
-  /// Number of extra states this component declares (default none).
-  virtual int state_count() const { return 0; }
-  /// Names of the extra states, with units.
-  virtual std::vector<std::string> state_names() const { return {}; }
-  /// Writes the derivatives of this component's states into xdot (default none).
-  virtual void calc_state_derivative(const FlightCondition& fc, const Controls& u, const StateVector& x,
-                                     StateVector& xdot) const {
-    (void)fc, (void)u, (void)x, (void)xdot;
-  }
-
-  /// Sets this component's extra states in x to their steady values at fc and u (for initial
-  /// conditions and trim guesses; default: leaves them as they are).
-  virtual void init_states(const FlightCondition& fc, const Controls& u, StateVector& x) const {
-    (void)fc, (void)u, (void)x;
-  }
-  /// Index of this component's first extra state; set once when the model is assembled.
-  void set_state_offset(int offset) { state_offset_ = offset; }
-  int state_offset() const { return state_offset_; }
-
- private:
-  int state_offset_ = -1;
 };
 
 }  // namespace uavdyn

@@ -97,6 +97,11 @@ class SimplePropeller final : public ForceComponent {
   /// Thrust, torque and rotor speed at fc (airspeed, density, throttle); what calc_wrench uses.
   PropulsionOperatingPoint calc_operating_point(const FlightCondition& fc) const;
 
+  /// thrust_<name>_N, torque_<name>_Nm, rotor_speed_<name>_radps (calc_operating_point).
+  int output_count() const override { return 3; }
+  std::vector<std::string> output_names() const override;
+  void calc_outputs(const FlightCondition& fc, const StateVector& x, double* out) const override;
+
   const SimplePropellerParams& params() const { return p_; }
 
  private:
@@ -174,9 +179,15 @@ class MotorPropeller final : public ForceComponent {
   /// calc_operating_point; nothing without rotor_dynamics. At Omega <= 0 a negative net torque
   /// gives 0: the rotor does not turn backwards (friction holds it, as the quasi-static clamp does).
   void calc_state_derivative(const FlightCondition& fc, const Controls& u, const StateVector& x,
-                             StateVector& xdot) const override;
+                             const StepInputs& in, StateVector& xdot) const override;
   /// With rotor_dynamics, sets Omega to calc_rotor_speed_quasi_static(fc), its equilibrium.
-  void init_states(const FlightCondition& fc, const Controls& u, StateVector& x) const override;
+  void settle_states(const FlightCondition& fc, const Controls& u, StateVector& x) const override;
+  /// thrust_<name>_N, torque_<name>_Nm (the propeller's aerodynamic torque Q), and
+  /// rotor_speed_<name>_radps unless the rotor speed is a state (its state column has that name);
+  /// from calc_operating_point(fc, x).
+  int output_count() const override { return p_.rotor_dynamics ? 2 : 3; }
+  std::vector<std::string> output_names() const override;
+  void calc_outputs(const FlightCondition& fc, const StateVector& x, double* out) const override;
 
   /// The operating point that calc_wrench uses (and logs should use): with rotor_dynamics Omega is
   /// max(x[state_offset()], 0), and at Omega <= 0 a motor torque below the propeller's is raised

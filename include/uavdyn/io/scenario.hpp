@@ -15,6 +15,7 @@
 /// Unknown keys, NaN/inf values, strings where numbers belong and a wrong number of vector
 /// components are all rejected; nothing is silently ignored.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -114,6 +115,7 @@ Scenario load_scenario(const std::string& path);
 /// BeardMcLainAero or TableAero) and then each propulsion unit (SimplePropeller or
 /// MotorPropeller) in file order; and the ControlSystem of `vehicle.controls`. Throws ConfigError
 /// (prefixed with the scenario's file when it has one) when a hand-made Scenario does not validate.
-Model build_model(const Scenario& scenario);
+/// `extra_blocks` are laid out after the components (Model's class doc).
+Model build_model(const Scenario& scenario, std::vector<std::unique_ptr<StateBlock>> extra_blocks = {});
 
 }  // namespace uavdyn

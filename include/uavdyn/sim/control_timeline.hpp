@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "uavdyn/dynamics/controls.hpp"
+#include "uavdyn/vocabulary/controls.hpp"
 
 namespace uavdyn {
 

@@ -28,7 +28,7 @@
 #include <concepts>
 #include <limits>
 
-#include "uavdyn/dynamics/state_vector.hpp"
+#include "uavdyn/vocabulary/state_vector.hpp"
 
 namespace uavdyn {
 

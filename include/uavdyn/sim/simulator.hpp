@@ -8,9 +8,10 @@
 #include <functional>
 #include <string>
 
-#include "uavdyn/dynamics/controls.hpp"
+#include "uavdyn/vocabulary/controls.hpp"
 #include "uavdyn/dynamics/model.hpp"
-#include "uavdyn/dynamics/state_vector.hpp"
+#include "uavdyn/sim/step_core.hpp"
+#include "uavdyn/vocabulary/state_vector.hpp"
 
 namespace uavdyn {
 
@@ -39,19 +40,6 @@ struct SimSettings {
   void validate(const std::string& prefix = "simulation") const;
 };
 
-/// How a run ended.
-enum class StopReason {
-  completed,           ///< reached the duration
-  ground,              ///< h fell below ground_height; the last sample is at the crossing time
-  nonfinite,           ///< the state or its derivative became NaN or infinite
-  integrator_failure,  ///< the adaptive step fell below its floor
-  atmosphere_range,    ///< h left the atmosphere model's valid range (US 1976: -5 km to 86 km)
-  interrupted,         ///< the caller asked the run to stop (a signal: SIGINT, SIGTERM)
-};
-
-/// "completed", "ground", "nonfinite", "integrator_failure", "atmosphere_range", "interrupted".
-const char* to_string(StopReason reason);
-
 /// Outcome of a run.
 struct SimResult {
   StopReason reason = StopReason::completed;
@@ -70,12 +58,13 @@ using ProgressSink = std::function<void(double t, double duration)>;
 /// Commands as a function of time (constant controls: return the same value).
 using ControlSchedule = std::function<Controls(double t)>;
 
-/// Flies `model` from `x0` at t = 0. Samples land on exact multiples of output_interval (RK4
-/// shortens a step to reach them; DP45 uses its dense output), plus the final time. The attitude
-/// quaternion is renormalized after every accepted step. With turbulence, each RK4 step of
-/// length h draws six white-noise samples of variance 1/h from a generator seeded with
-/// settings.seed and holds them, with the filters' coefficients of the step's start
-/// (TurbulenceHold, in a DerivativeWorkspace), over the step; turbulence needs the fixed-step
+/// Flies `model` from `x0` at t = 0. Samples land on exact multiples of output_interval (RK4 on
+/// the stepping core, sim/step_core.hpp, with the time rule t = t_anchor + n h: a step that
+/// reaches an output time lands on it, and the count restarts there; DP45 uses its dense output),
+/// plus the final time. The attitude quaternion is renormalized after every accepted step. With
+/// turbulence, each RK4 step of length h draws six white-noise samples of variance 1/h from a
+/// generator seeded with settings.seed and holds them, with the filters' coefficients of the
+/// step's start (StepInputs), over the step; turbulence needs the fixed-step
 /// RK4 (ConfigError with DP45, whose variable steps would change the noise's intensity). Never
 /// throws for a numerical outcome: the result says how the run ended.
 ///

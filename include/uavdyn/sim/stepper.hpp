@@ -4,23 +4,16 @@
 /// control loop, a learning environment, a hardware-in-the-loop bridge) sets the controls, takes
 /// a step, reads the state and the flight condition, and decides the next controls.
 ///
-/// Each step is exactly the step of simulate() with `integrator: rk4` (include/uavdyn/sim/
-/// simulator.hpp): one rk4_step (include/uavdyn/sim/integrators.hpp) of the dynamics
-/// Model::calc_derivative with the controls held constant over the step, then the attitude
-/// quaternion renormalized by normalize_attitude (q <- q / |q|). The same steps from the same state
-/// therefore give bit-identical states (tests/unit/sim/test_stepper.cpp checks this against
-/// simulate()). The stop rules are simulate()'s too, with the same messages:
-/// - ground: the height above the ellipsoid fell below `ground_height` during the step (when
-///   `stop_at_ground`); the crossing time is found by bisection on a shortened RK4 step from the
-///   start of the step, and the state and time stop there;
-/// - nonfinite: the new state has a NaN or an infinity; the state stays at the start of the step;
-/// - atmosphere_range: the height left the atmosphere model's valid range.
-/// With continuous turbulence (Model::has_turbulence()), each step draws six white-noise samples
-/// of variance 1/h from a TurbulenceNoise seeded with `seed` and holds them, with the filters'
-/// coefficients of the step's start (TurbulenceHold, in a DerivativeWorkspace), over the step, as
-/// simulate() does; reset() restarts the stream, so the same seed and steps give the same gusts.
-/// There is no end time: the caller decides when to stop. After a stop, step() does nothing until
-/// reset().
+/// Each step is a step of the stepping core (include/uavdyn/sim/step_core.hpp) that simulate()
+/// with `integrator: rk4` also runs on: one rk4_step of Model::calc_derivative with the controls
+/// held constant over the step, the attitude quaternion renormalized, and the core's stop rules
+/// (ground, nonfinite, atmosphere_range) with their messages. The Stepper's time rule is
+/// t = t0 + n h. With continuous turbulence, each step draws six white-noise samples of variance
+/// 1/h from a TurbulenceNoise seeded with `seed` and holds them, with the filters' coefficients of
+/// the step's start, over the step; reset() restarts the stream, so the same seed and steps give
+/// the same gusts. The same steps from the same state as simulate() therefore give bit-identical
+/// states (tests/unit/sim/test_stepper.cpp). There is no end time: the caller decides when to
+/// stop. After a stop, step() does nothing until reset().
 ///
 /// A step neither allocates nor does I/O (only the stop message of a nonfinite or atmosphere
 /// stop is formatted, once).
@@ -35,13 +28,12 @@
 #include <cstdint>
 #include <string>
 
-#include "uavdyn/dynamics/controls.hpp"
-#include "uavdyn/dynamics/flight_condition.hpp"
 #include "uavdyn/dynamics/model.hpp"
-#include "uavdyn/dynamics/state_vector.hpp"
-#include "uavdyn/env/turbulence.hpp"
-#include "uavdyn/sim/integrators.hpp"
 #include "uavdyn/sim/simulator.hpp"
+#include "uavdyn/sim/step_core.hpp"
+#include "uavdyn/vocabulary/controls.hpp"
+#include "uavdyn/vocabulary/flight_condition.hpp"
+#include "uavdyn/vocabulary/state_vector.hpp"
 
 namespace uavdyn {
 
@@ -117,43 +109,31 @@ class Stepper {
   /// on the ground counts; one that went non-finite does not).
   long step_many(long n);
 
-  double t() const { return t_; }                  ///< time of the current state (s)
-  const StateVector& x() const { return x_; }      ///< current state
-  long steps() const { return steps_; }            ///< steps taken since reset()
-  bool stopped() const { return stopped_; }        ///< a stop rule ended the run
+  double t() const { return core_.t(); }                ///< time of the current state (s)
+  const StateVector& x() const { return core_.x(); }    ///< current state
+  long steps() const { return core_.steps(); }          ///< steps taken since reset()
+  bool stopped() const { return core_.stopped(); }      ///< a stop rule ended the run
   /// Why the run stopped; meaningful only when stopped().
-  StopReason reason() const { return reason_; }
+  StopReason reason() const { return core_.reason(); }
   /// How the run stopped, simulate()'s sentence ("reached the ground (h < 0 m) at t = 1.234 s");
   /// empty while running.
-  const std::string& message() const { return message_; }
+  const std::string& message() const { return core_.message(); }
 
   /// Flight condition (full detail: position, attitude relative to the local NED, air data,
   /// atmosphere, wind, gravity, effective deflections) of the current state, computed at the end of
   /// each step with the controls held over that step (by reset(): with the current controls), as
   /// simulate() logs it; reading it costs nothing. set_controls() does not recompute it.
-  const FlightCondition& flight_condition() const { return fc_; }
+  const FlightCondition& flight_condition() const { return core_.flight_condition(); }
 
   const Model& model() const { return model_; }
   const StepperSettings& settings() const { return settings_; }
 
  private:
-  void stop_(StopReason reason, std::string message);
-
   const Model& model_;
   StepperSettings settings_;
   Controls u_;
   double t0_ = 0.0;
-  double t_ = 0.0;
-  long steps_ = 0;
-  StateVector x_;
-  StateVector x_prev_;
-  Rk4Workspace ws_;
-  TurbulenceNoise noise_source_;
-  DerivativeWorkspace workspace_;  // the turbulence held over the current step, the derivative's flight condition
-  FlightCondition fc_;
-  bool stopped_ = false;
-  StopReason reason_ = StopReason::completed;
-  std::string message_;
+  StepCore core_;
 };
 
 }  // namespace uavdyn

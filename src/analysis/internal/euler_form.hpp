@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "uavdyn/dynamics/flight_condition.hpp"
+#include "uavdyn/vocabulary/flight_condition.hpp"
 #include "uavdyn/dynamics/model.hpp"
-#include "uavdyn/dynamics/state_vector.hpp"
+#include "uavdyn/vocabulary/state_vector.hpp"
 
 namespace uavdyn::internal {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "uavdyn/dynamics/flight_condition.hpp"
+#include "uavdyn/vocabulary/flight_condition.hpp"
 
 namespace uavdyn::internal {
 

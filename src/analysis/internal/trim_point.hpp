@@ -3,7 +3,7 @@
 #include <array>
 
 #include "uavdyn/analysis/trim.hpp"
-#include "uavdyn/dynamics/controls.hpp"
+#include "uavdyn/vocabulary/controls.hpp"
 #include "uavdyn/dynamics/model.hpp"
 #include "uavdyn/math/types.hpp"
 

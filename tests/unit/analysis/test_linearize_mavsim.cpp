@@ -64,7 +64,7 @@ Eigen::VectorXd f_euler(const Model& model, const Eigen::VectorXd& e, const Eige
   const Controls u{d[0], d[1], d[2], d[3], 0.0};
   model.settle_extra_states(0.0, u, x);
   StateVector xdot(x.size());
-  model.calc_derivative(0.0, x, u, xdot);
+  model.calc_derivative(0.0, x, u, StepInputs{}, xdot);
   Eigen::VectorXd f(12);
   f << xdot.head<6>(), calc_euler_rates(angles, e.segment<3>(9)).rates, xdot.segment<3>(10);
   return f;

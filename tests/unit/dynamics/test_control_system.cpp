@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/dynamics/control_system.hpp"
@@ -124,7 +125,7 @@ TEST(ControlSystem, InitialStatesAreSettled) {
   EXPECT_EQ(xd[14], 0.0);
 }
 
-TEST(ControlSystem, DeflectionsAndRatesInOnePassEqualTheTwoCalls) {
+TEST(ControlSystem, ElevonDeflectionsAndLaggedRatesThroughTheBlockInterface) {
   // Elevons with lags (right 0.02 s, left 0.04 s with a 5 rad/s limit) and a lagged throttle (0.1 s).
   ControlSystemParams p;
   p.mixer = MixerKind::elevon;
@@ -135,25 +136,19 @@ TEST(ControlSystem, DeflectionsAndRatesInOnePassEqualTheTwoCalls) {
   StateVector x = StateVector::Zero(16);
   x[13] = 0.1, x[14] = -0.05, x[15] = 0.3;    // right, left, throttle
   const Controls u{0.2, 0.1, 0.0, 0.8, 0.0};  // right = e - a = 0.1, left = e + a = 0.3
-  Deflections d;
+  const StateBlock& block = cs;
   StateVector xd = StateVector::Constant(16, -7.0);
-  cs.calc_deflections_and_rates(x, u, d, xd);
+  block.calc_state_derivative(FlightCondition{}, u, x, StepInputs{}, xd);
   EXPECT_NEAR(xd[13], 0.0, kExact);        // (0.1 - 0.1) / 0.02
   EXPECT_EQ(xd[14], 5.0);                  // (0.3 + 0.05) / 0.04 = 8.75, limited
   EXPECT_NEAR(xd[15], 5.0, 1e-14);         // (0.8 - 0.3) / 0.1
   EXPECT_EQ(xd[12], -7.0);                 // nothing else written
+  const Deflections d = cs.calc_deflections(x, u);
   EXPECT_NEAR(d.elevator, 0.025, kExact);  // (right + left) / 2
   EXPECT_NEAR(d.aileron, -0.075, kExact);  // (left - right) / 2
   EXPECT_EQ(d.throttle, 0.3);
-  const Deflections d2 = cs.calc_deflections(x, u);
-  StateVector xd2 = StateVector::Constant(16, -7.0);
-  cs.calc_state_derivative(x, u, xd2);
-  EXPECT_EQ(xd, xd2);
-  EXPECT_EQ(d.elevator, d2.elevator);
-  EXPECT_EQ(d.aileron, d2.aileron);
-  EXPECT_EQ(d.rudder, d2.rudder);
-  EXPECT_EQ(d.throttle, d2.throttle);
-  EXPECT_EQ(d.flaps, d2.flaps);
+  EXPECT_EQ(block.trim_rule(), TrimRule::steady);
+  EXPECT_EQ(block.state_names(), (std::vector<std::string>{"act_elevon_right_rad", "act_elevon_left_rad", "act_throttle"}));
 }
 
 std::string message_of(const ControlSystemParams& p) {

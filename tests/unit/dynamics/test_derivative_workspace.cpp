@@ -1,8 +1,8 @@
-// Model::calc_derivative with a DerivativeWorkspace, which keeps the flight condition between
-// evaluations and overwrites it in place: whatever the workspace held before (another model's
+// Model::calc_derivative with a DerivativeData (the model's scratch), which keeps the flight
+// condition between evaluations and overwrites it in place: whatever the scratch held before (another model's
 // evaluation: wind or calm, turbulence or none, discrete gusts, the other Earth, a bare body), the
-// derivative and the flight condition equal those of a fresh evaluation bit for bit. Reference: the
-// noise form of calc_derivative and calc_flight_condition, which build a new flight condition.
+// derivative and the flight condition equal those of a fresh evaluation bit for bit. Reference:
+// calc_derivative without scratch and calc_flight_condition, which build a new flight condition.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -95,11 +95,11 @@ std::vector<double> numbers(const FlightCondition& fc) {
 // numbers() must list every field, or a field the fill forgets would go unnoticed: each 8 bytes of
 // FlightCondition is one of its numbers (the atmosphere's out_of_range flag fills a padded slot),
 // so a field added to the struct but not to numbers() fails this.
-TEST(DerivativeWorkspace, TheComparisonCoversEveryField) {
+TEST(DerivativeData, TheComparisonCoversEveryField) {
   EXPECT_EQ(numbers(FlightCondition{}).size() * sizeof(double), sizeof(FlightCondition));
 }
 
-TEST(DerivativeWorkspace, ReusedForAnyModelGivesTheFreshEvaluation) {
+TEST(DerivativeData, ReusedForAnyModelGivesTheFreshEvaluation) {
   const std::vector<std::pair<std::string, Variant>> variants = {
       {"wind, turbulence and a gust", {EarthKind::flat, true, true, true, true}},
       {"calm, a gust only", {EarthKind::flat, false, false, true, true}},
@@ -113,16 +113,17 @@ TEST(DerivativeWorkspace, ReusedForAnyModelGivesTheFreshEvaluation) {
   Controls u;
   u.elevator = -0.05;
   u.throttle = 0.6;
-  DerivativeWorkspace ws;
+  DerivativeData ws = make_model(variants.front().second).make_data();
+  StepInputs in;
+  in.turbulence_noise = noise;
   // Each model after every other (so each sees a workspace left by each of the others).
   for (int round = 0; round < 2; ++round) {
     for (const auto& [name, variant] : variants) {
       const Model m = make_model(variant);
       const StateVector x = make_state(m);
       StateVector reused(m.state_count()), fresh(m.state_count());
-      ws.turbulence.start_step(noise);
-      m.calc_derivative(0.25, x, u, ws, reused);
-      m.calc_derivative(0.25, x, u, noise, fresh);
+      m.calc_derivative(0.25, x, u, in, reused, &ws);
+      m.calc_derivative(0.25, x, u, in, fresh);
       EXPECT_EQ(reused, fresh) << name;
       const FlightConditionDetail detail = variant.aero || variant.turbulence || variant.gust
                                                ? FlightConditionDetail::dynamics

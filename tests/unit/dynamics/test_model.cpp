@@ -95,7 +95,7 @@ TEST_P(ModelBothEarths, DerivativeDoesNotAllocate) {
   const Controls u;
   test::start_counting_allocations();
   for (int i = 0; i < 100; ++i) {
-    model.calc_derivative(0.01 * i, x, u, xdot);
+    model.calc_derivative(0.01 * i, x, u, StepInputs{}, xdot);
   }
   EXPECT_EQ(test::stop_counting_allocations(), 0);
   EXPECT_TRUE(xdot.allFinite());

@@ -102,13 +102,13 @@ TEST(ModelGust, PenetrationRatesAreTheMeanAirspeedAfterTheStart) {
   const Model m = gust_model();
   const StateVector x = start(m);
   StateVector xdot(m.state_count());
-  m.calc_derivative(0.2, x, Controls{}, xdot);
+  m.calc_derivative(0.2, x, Controls{}, StepInputs{}, xdot);
   EXPECT_EQ(xdot[13], 0.0);
   EXPECT_EQ(xdot[14], 0.0);
-  m.calc_derivative(0.7, x, Controls{}, xdot);
+  m.calc_derivative(0.7, x, Controls{}, StepInputs{}, xdot);
   EXPECT_NEAR(xdot[13], kAirspeed0, 1e-12);
   EXPECT_EQ(xdot[14], 0.0);
-  m.calc_derivative(1.0, x, Controls{}, xdot);
+  m.calc_derivative(1.0, x, Controls{}, StepInputs{}, xdot);
   EXPECT_NEAR(xdot[14], kAirspeed0, 1e-12);
 }
 
@@ -154,7 +154,7 @@ TEST(ModelGust, TheDerivativeDoesNotAllocate) {
   StateVector xdot(m.state_count());
   test::start_counting_allocations();
   for (int i = 0; i < 10; ++i) {
-    m.calc_derivative(1.5, x, Controls{}, xdot);
+    m.calc_derivative(1.5, x, Controls{}, StepInputs{}, xdot);
   }
   EXPECT_EQ(test::stop_counting_allocations(), 0);
   EXPECT_TRUE(xdot.allFinite());

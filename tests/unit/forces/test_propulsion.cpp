@@ -247,7 +247,7 @@ TEST(MotorPropeller, RotorStateDerivativeIsTheTorqueImbalance) {
   const double omega = 500.0;
   const StateVector x = state_with_speed(omega);
   StateVector xdot = StateVector::Zero(kOffset + 1);
-  prop.calc_state_derivative(fc, Controls{}, x, xdot);
+  prop.calc_state_derivative(fc, Controls{}, x, StepInputs{}, xdot);
   const PropulsionOperatingPoint at = prop.calc_operating_point_at(fc, omega);
   EXPECT_NEAR(xdot[kOffset], (at.motor_torque - at.torque) / 0.002, 1e-9);
   EXPECT_GT(xdot[kOffset], 0.0);  // below the balance speed (657.85 rad/s): spins up
@@ -276,7 +276,7 @@ TEST(MotorPropeller, RotorStateSettlesOnQuasiStaticSpeed) {
     const FlightCondition fc = make_fc(kRho, c.Va, c.throttle);
     auto f = [&](double omega) {
       StateVector xdot = StateVector::Zero(kOffset + 1);
-      prop.calc_state_derivative(fc, Controls{}, state_with_speed(omega), xdot);
+      prop.calc_state_derivative(fc, Controls{}, state_with_speed(omega), StepInputs{}, xdot);
       return xdot[kOffset];
     };
     double omega = 0.0;
@@ -297,17 +297,17 @@ TEST(MotorPropeller, RotorStateSettlesOnQuasiStaticSpeed) {
   }
 }
 
-// init_states starts the rotor at its balance: the torque imbalance there is zero (to the
+// settle_states starts the rotor at its balance: the torque imbalance there is zero (to the
 // rounding of the balance, 1e-13 N m over J = 0.002 kg m^2).
 TEST(MotorPropeller, InitStatesSetsTheBalanceSpeed) {
   MotorPropeller prop{with_rotor_state()};
   prop.set_state_offset(kOffset);
   const FlightCondition fc = make_fc(kRho, kCase2Va, kCase2Throttle);
   StateVector x = state_with_speed(0.0);
-  prop.init_states(fc, Controls{}, x);
+  prop.settle_states(fc, Controls{}, x);
   EXPECT_NEAR(x[kOffset], 657.85, 0.01);  // the balance speed quoted above
   StateVector xdot = StateVector::Zero(kOffset + 1);
-  prop.calc_state_derivative(fc, Controls{}, x, xdot);
+  prop.calc_state_derivative(fc, Controls{}, x, StepInputs{}, xdot);
   EXPECT_NEAR(xdot[kOffset], 0.0, 1e-9);
 }
 
@@ -316,14 +316,14 @@ TEST(MotorPropeller, RotorStateDoesNotTurnBackwards) {
   prop.set_state_offset(kOffset);
   const FlightCondition fc = make_fc(kRho, 0.0, 0.0);  // only friction acts
   StateVector xdot = StateVector::Zero(kOffset + 1);
-  prop.calc_state_derivative(fc, Controls{}, state_with_speed(0.0), xdot);
+  prop.calc_state_derivative(fc, Controls{}, state_with_speed(0.0), StepInputs{}, xdot);
   EXPECT_EQ(xdot[kOffset], 0.0);
-  prop.calc_state_derivative(fc, Controls{}, state_with_speed(-1e-6), xdot);
+  prop.calc_state_derivative(fc, Controls{}, state_with_speed(-1e-6), StepInputs{}, xdot);
   EXPECT_EQ(xdot[kOffset], 0.0);
   const PropulsionOperatingPoint op = prop.calc_operating_point(fc, state_with_speed(-1e-6));
   EXPECT_EQ(op.rotor_speed, 0.0);
   // Spinning down from a positive speed is still allowed.
-  prop.calc_state_derivative(fc, Controls{}, state_with_speed(10.0), xdot);
+  prop.calc_state_derivative(fc, Controls{}, state_with_speed(10.0), StepInputs{}, xdot);
   EXPECT_LT(xdot[kOffset], 0.0);
 }
 
@@ -436,7 +436,7 @@ TEST(Propulsion, CalcWrenchDoesNotAllocate) {
   sum += simple.calc_wrench(fc, Controls{}, x);
   sum += quasi_static.calc_wrench(fc, Controls{}, x);
   sum += with_state.calc_wrench(fc, Controls{}, x);
-  with_state.calc_state_derivative(fc, Controls{}, x, xdot);
+  with_state.calc_state_derivative(fc, Controls{}, x, StepInputs{}, xdot);
   const PropulsionOperatingPoint op = quasi_static.calc_operating_point(fc, x);
   EXPECT_EQ(test::stop_counting_allocations(), 0);
   EXPECT_TRUE(sum.F_B.allFinite() && std::isfinite(op.thrust) && std::isfinite(xdot[kOffset]));

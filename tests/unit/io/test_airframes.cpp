@@ -996,10 +996,11 @@ TEST(AirframeModel, AerosondeInTurbulenceDerivativeDoesNotAllocate) {
   const Controls u = ControlTimeline(start.controls).at(0.0);
   const StateVector x = start.state;
   StateVector xdot(model.state_count());
-  const std::array<double, 6> noise{0.3, -0.2, 0.1, 0.5, 0.0, 0.0};
+  StepInputs in;
+  in.turbulence_noise = {0.3, -0.2, 0.1, 0.5, 0.0, 0.0};
   test::start_counting_allocations();
   for (int i = 0; i < 100; ++i) {
-    model.calc_derivative(0.01 * i, x, u, noise, xdot);
+    model.calc_derivative(0.01 * i, x, u, in, xdot);
   }
   EXPECT_EQ(test::stop_counting_allocations(), 0);
   EXPECT_TRUE(xdot.allFinite());

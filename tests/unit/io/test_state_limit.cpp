@@ -6,7 +6,7 @@
 #include <string>
 
 #include "uavdyn/core/error.hpp"
-#include "uavdyn/dynamics/state_vector.hpp"
+#include "uavdyn/vocabulary/state_vector.hpp"
 #include "uavdyn/io/scenario.hpp"
 #include "uavdyn/io/scenario_text.hpp"
 
@@ -64,7 +64,7 @@ TEST(StateLimit, GustsUpToTheLimitBuildOneMoreIsAnError) {
   const Model model = build_model(at_limit);
   EXPECT_EQ(model.state_count(), kMaxStates);
   StateVector xdot(model.state_count());
-  model.calc_derivative(0.0, model.make_state(at_limit.initial), Controls{}, xdot);
+  model.calc_derivative(0.0, model.make_state(at_limit.initial), Controls{}, StepInputs{}, xdot);
   EXPECT_TRUE(xdot.allFinite());
 
   const std::string msg = build_error(scenario_with(room + 1, 0));

@@ -93,39 +93,42 @@ StateVector excited(const Model& m, double speed, double height) {
   return x;
 }
 
-TEST(TurbulentFlight, AnUnsetHoldGivesTheNoiseFormAndTakesThisEvaluationsCoefficients) {
+TEST(TurbulentFlight, TheStepInputsHoldTheCoefficientsOfTheStepsStartAndChangeNothingThere) {
   const Model m = turbulent_model();
   const std::array<double, 6> noise = {0.5, -1.0, 2.0, -0.7, 0.3, 0.1};
   const StateVector x = excited(m, 25.0, 300.0);
+  StepInputs unheld;
+  unheld.turbulence_noise = noise;
+  const StepInputs held = m.calc_step_inputs(m.calc_flight_condition(0.0, x, FlightConditionDetail::dynamics), noise);
+  ASSERT_TRUE(held.coefficients_held);
+  EXPECT_EQ(held.turbulence_noise, noise);
+  // At the state they were taken from, held and own coefficients give the same derivative.
   StateVector a(m.state_count()), b(m.state_count());
-  m.calc_derivative(0.0, x, Controls{}, noise, a);
-  DerivativeWorkspace ws;
-  ws.turbulence.start_step(noise);
-  m.calc_derivative(0.0, x, Controls{}, ws, b);
+  m.calc_derivative(0.0, x, Controls{}, unheld, a);
+  m.calc_derivative(0.0, x, Controls{}, held, b);
   EXPECT_EQ(a, b);
-  const TurbulenceHold& hold = ws.turbulence;
-  ASSERT_TRUE(hold.set);
   // The held coefficients are the filters' at this state's mean airspeed (no gust in it) and height.
-  const TurbulenceModel::Coefficients k = m.environment().turbulence->calc_coefficients(25.0, 300.0);
+  const TurbulenceCoefficients k = m.environment().turbulence->calc_coefficients(25.0, 300.0);
   for (int i = 0; i < m.environment().turbulence->state_count(); ++i) {
-    EXPECT_NEAR(hold.coefficients.rate[static_cast<size_t>(i)], k.rate[static_cast<size_t>(i)], 1e-12) << i;
+    EXPECT_NEAR(held.turbulence_coefficients.rate[static_cast<size_t>(i)], k.rate[static_cast<size_t>(i)], 1e-12) << i;
   }
-  EXPECT_NEAR(hold.coefficients.gain_p, k.gain_p, 1e-15);
+  EXPECT_NEAR(held.turbulence_coefficients.gain_p, k.gain_p, 1e-15);
 }
 
-TEST(TurbulentFlight, ASetHoldKeepsItsCoefficientsAndChangesOnlyTheFilterRates) {
+TEST(TurbulentFlight, HeldCoefficientsChangeOnlyTheFilterRates) {
   const Model m = turbulent_model();
   const TurbulenceModel& turb = *m.environment().turbulence;
   const std::array<double, 6> noise = {0.5, -1.0, 2.0, -0.7, 0.3, 0.1};
-  DerivativeWorkspace ws;
-  ws.turbulence.start_step(noise);
-  StateVector xdot(m.state_count());
-  m.calc_derivative(0.0, excited(m, 25.0, 300.0), Controls{}, ws, xdot);  // sets the hold at 25 m/s, 300 m
+  // Held at the step's start: 25 m/s, 300 m.
+  const StepInputs held_in =
+      m.calc_step_inputs(m.calc_flight_condition(0.0, excited(m, 25.0, 300.0), FlightConditionDetail::dynamics), noise);
+  StepInputs own_in;
+  own_in.turbulence_noise = noise;
   // Later in the step: another speed and height.
   const StateVector x = excited(m, 20.0, 150.0);
   StateVector held(m.state_count()), fresh(m.state_count());
-  m.calc_derivative(0.005, x, Controls{}, ws, held);
-  m.calc_derivative(0.005, x, Controls{}, noise, fresh);
+  m.calc_derivative(0.005, x, Controls{}, held_in, held);
+  m.calc_derivative(0.005, x, Controls{}, own_in, fresh);
   const int o = m.turbulence_offset();
   const int n = turb.state_count();
   // The airframe sees the same gust either way (the gust depends on the filter states only).

@@ -4,9 +4,9 @@
 /// position in every form, attitude relative to the local NED, the atmosphere, the wind triangle
 /// and the gravity. Computed once per derivative evaluation by Model::calc_flight_condition.
 
-#include "uavdyn/dynamics/controls.hpp"
+#include "uavdyn/vocabulary/controls.hpp"
 #include "uavdyn/env/atmosphere.hpp"
-#include "uavdyn/env/turbulence.hpp"
+#include "uavdyn/env/gust.hpp"
 #include "uavdyn/frames/geodetic.hpp"
 #include "uavdyn/frames/wind_triangle.hpp"
 #include "uavdyn/math/types.hpp"
