@@ -39,8 +39,8 @@ Model make_model(EarthKind kind, bool with_aero = true) {
     env.gravity = FlatGravityModel(g);
   }
   ConstantAeroParams aero;
-  aero.CD = 0.01;
-  aero.Clp = aero.Cmq = aero.Cnr = -1.0;
+  aero.C_D = 0.01;
+  aero.C_ell_p = aero.C_m_q = aero.C_n_r = -1.0;
   std::vector<std::unique_ptr<ForceComponent>> components;
   if (with_aero) {
     components.push_back(std::make_unique<ConstantAero>(aero, ReferenceGeometry{0.020645, 0.1016, 0.2032}));

@@ -83,15 +83,16 @@ TableAeroParams tables_from(const BeardMcLainAero& bm) {
   };
   TableAeroParams t;
   t.force_axes = AeroForceAxes::stability;
-  t.CD = {three_d(&AeroCoefficients::CD)};
-  t.CL = {three_d(&AeroCoefficients::CL)};
-  t.Cm = {three_d(&AeroCoefficients::Cm)};
-  t.CY = {three_d(&AeroCoefficients::CY), controls(&AeroCoefficients::CY)};
-  t.Cl = {three_d(&AeroCoefficients::Cl), controls(&AeroCoefficients::Cl)};
-  t.Cn = {three_d(&AeroCoefficients::Cn), controls(&AeroCoefficients::Cn)};
+  t.C_D = {three_d(&AeroCoefficients::C_D)};
+  t.C_L = {three_d(&AeroCoefficients::C_L)};
+  t.C_m = {three_d(&AeroCoefficients::C_m)};
+  t.C_Y = {three_d(&AeroCoefficients::C_Y), controls(&AeroCoefficients::C_Y)};
+  t.C_ell = {three_d(&AeroCoefficients::C_ell), controls(&AeroCoefficients::C_ell)};
+  t.C_n = {three_d(&AeroCoefficients::C_n), controls(&AeroCoefficients::C_n)};
   const BeardMcLainAeroParams& p = bm.params();
-  t.CDq = p.C_D_q, t.CLq = p.C_L_q, t.Cmq = p.C_m_q;
-  t.CYp = p.C_Y_p, t.CYr = p.C_Y_r, t.Clp = p.C_ell_p, t.Clr = p.C_ell_r, t.Cnp = p.C_n_p, t.Cnr = p.C_n_r;
+  t.C_D_q = p.C_D_q, t.C_L_q = p.C_L_q, t.C_m_q = p.C_m_q;
+  t.C_Y_p = p.C_Y_p, t.C_Y_r = p.C_Y_r, t.C_ell_p = p.C_ell_p, t.C_ell_r = p.C_ell_r, t.C_n_p = p.C_n_p,
+  t.C_n_r = p.C_n_r;
   return t;
 }
 
@@ -120,7 +121,7 @@ BENCHMARK(BM_TableAero_calc_wrench);
 
 void BM_ConstantAero_calc_wrench(benchmark::State& state) {
   ConstantAeroParams p;
-  p.CD = 0.05, p.CL = 0.5, p.Cm = -0.02, p.Clp = -0.4, p.Cmq = -8.0, p.Cnr = -0.1;
+  p.C_D = 0.05, p.C_L = 0.5, p.C_m = -0.02, p.C_ell_p = -0.4, p.C_m_q = -8.0, p.C_n_r = -0.1;
   const ConstantAero aero(p, aerosonde_geometry());
   run(state, aero);
 }

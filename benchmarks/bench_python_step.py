@@ -32,7 +32,7 @@ SCENARIOS = {
     "flat Earth ball": {
         "vehicle": {"name": "ball", "mass_kg": 2.0, "inertia_kgm2": {"Ixx": 0.1, "Iyy": 0.2, "Izz": 0.25},
                     "reference": {"area_m2": 0.05, "span_m": 1.0, "chord_m": 0.2},
-                    "aerodynamics": {"model": "constant", "CD": 0.05}},
+                    "aerodynamics": {"model": "constant", "C_D": 0.05}},
         "earth": {"model": "flat"},
         "gravity": {"model": "constant"},
         "atmosphere": {"model": "us1976"},

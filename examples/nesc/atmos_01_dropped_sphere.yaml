@@ -11,7 +11,7 @@
 #     (the same as -0.004178073, 0, 0 deg/s wrt the Earth)
 #   duration 30 s
 #   Reference (README): altitude at 30 s 15598.90 ft, down velocity 960.2931 ft/s.
-vehicle:                  # the sphere of vehicles/sphere.yaml with CD = 0 (the case's CD_override)
+vehicle:                  # the sphere of vehicles/sphere.yaml with C_D = 0 (the case's CD_override)
   name: NESC sphere, dragless
   source: NASA/TM-2015-218675, cannonball_inertia.dml and cannonball_aero.dml, CD overridden to 0 (Atmos_01)
   mass_kg: 14.5939029372  # 1 slug
@@ -19,7 +19,7 @@ vehicle:                  # the sphere of vehicles/sphere.yaml with CD = 0 (the 
   reference: {area_m2: 0.01824146545248, span_m: 0.1524, chord_m: 0.1524}      # 0.1963495 ft^2; 0.5 ft
   aerodynamics:
     model: constant
-    CD: 0.0
+    C_D: 0.0
     damping_min_airspeed_mps: 0.1524   # 0.5 ft/s
     reference_point_m: [0, 0, 0]
 earth:

@@ -10,7 +10,7 @@
 #     Euler angles (psi, theta, phi) 0, 0, 0 deg; body rates wrt inertial 10, 20, 30 deg/s
 #   duration 30 s
 #   Reference (README): body rates at 30 s p, q, r = 12.619, -17.397, 31.120 deg/s.
-vehicle:                  # the brick of vehicles/brick.yaml with CD = 0 and all damping derivatives 0
+vehicle:                  # the brick of vehicles/brick.yaml with C_D = 0 and all damping derivatives 0
                           # (the case's CD_override and damping_override): no aerodynamic force or moment
   name: NESC brick, dragless and undamped
   source: NASA/TM-2015-218675, brick_inertia.dml and brick_aero.dml, CD and damping derivatives overridden to 0 (Atmos_02)
@@ -20,12 +20,12 @@ vehicle:                  # the brick of vehicles/brick.yaml with CD = 0 and all
   reference: {area_m2: 0.0206449135488000, span_m: 0.101598984, chord_m: 0.203201016}  # 0.22222 ft^2, 0.33333 ft, 0.66667 ft
   aerodynamics:
     model: constant
-    CD: 0.0
-    Clp: 0.0
-    Clr: 0.0
-    Cmq: 0.0
-    Cnp: 0.0
-    Cnr: 0.0
+    C_D: 0.0
+    C_ell_p: 0.0
+    C_ell_r: 0.0
+    C_m_q: 0.0
+    C_n_p: 0.0
+    C_n_r: 0.0
     damping_min_airspeed_mps: 0.1524   # 0.5 ft/s
     reference_point_m: [0, 0, 0]
 earth:

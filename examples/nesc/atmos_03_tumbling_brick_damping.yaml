@@ -10,7 +10,7 @@
 #     Euler angles (psi, theta, phi) 0, 0, 0 deg; body rates wrt inertial 10, 20, 30 deg/s
 #   duration 30 s
 #   Reference (README): rates decay to about 1e-3 deg/s by 30 s.
-vehicle:                  # the brick of vehicles/brick.yaml with CD = 0 (the case's CD_override)
+vehicle:                  # the brick of vehicles/brick.yaml with C_D = 0 (the case's CD_override)
   name: NESC brick, dragless
   source: NASA/TM-2015-218675, brick_inertia.dml and brick_aero.dml, CD overridden to 0 (Atmos_03)
   mass_kg: 2.2679618958554433  # 0.155404754 slug
@@ -19,12 +19,12 @@ vehicle:                  # the brick of vehicles/brick.yaml with CD = 0 (the ca
   reference: {area_m2: 0.0206449135488000, span_m: 0.101598984, chord_m: 0.203201016}  # 0.22222 ft^2, 0.33333 ft, 0.66667 ft
   aerodynamics:
     model: constant
-    CD: 0.0
-    Clp: -1.0                 # /rad
-    Clr: 0.0
-    Cmq: -1.0
-    Cnp: 0.0
-    Cnr: -1.0
+    C_D: 0.0
+    C_ell_p: -1.0                 # /rad
+    C_ell_r: 0.0
+    C_m_q: -1.0
+    C_n_p: 0.0
+    C_n_r: -1.0
     damping_min_airspeed_mps: 0.1524   # 0.5 ft/s
     reference_point_m: [0, 0, 0]
 earth:

@@ -2,7 +2,7 @@
 """A loop closed in Python through the step API: a brick with a drag chute dropped from 1500 m.
 
 The vehicle is the NESC brick's mass, inertia and rate damping (examples/nesc/vehicles/brick.yaml)
-with a chute's drag, CD = 1.2 on its reference area, released tumbling (10, 20, 30 deg/s) over a
+with a chute's drag, C_D = 1.2 on its reference area, released tumbling (10, 20, 30 deg/s) over a
 flat Earth in the U.S. Standard Atmosphere. A
 Python loop takes one RK4 step of 0.01 s at a time with uavdyn.Stepper, reads the air data and the
 flight condition after every step, and decides:
@@ -13,7 +13,7 @@ flight condition after every step, and decides:
   the log's elevator_deg and throttle columns and leave the trajectory unchanged, which the example
   checks;
 - when to stop: once the descent has settled (|dV/dt| < 0.02 m/s^2), the loop ends the run and
-  compares the airspeed with the terminal velocity V_t = sqrt(2 m g / (rho S CD)) at the density the
+  compares the airspeed with the terminal velocity V_t = sqrt(2 m g / (rho S C_D)) at the density the
   flight condition reports (drag balances weight; the brick falls straight, so V_a is the descent
   rate). The two agree within 0.5 %.
 
@@ -43,7 +43,7 @@ SCENARIO = {
     "initial": {
         "position": {"north_m": 0.0, "east_m": 0.0, "down_m": -1500.0},
         "velocity": {"ned_mps": [0.0, 0.0, 0.0]},
-        "body_rates_dps": {"p": 10.0, "q": 20.0, "r": 30.0},  # tumbling, damped by Clp, Cmq, Cnr
+        "body_rates_dps": {"p": 10.0, "q": 20.0, "r": 30.0},  # tumbling, damped by C_ell_p, C_m_q, C_n_r
     },
     "simulation": {"duration_s": 120.0, "integrator": "rk4", "step_s": STEP_S},
 }
@@ -62,11 +62,11 @@ def chute_scenario() -> uavdyn.Scenario:
     inertia = brick.I_Bo_B_kgm2
     d["vehicle"] = {
         "name": "NESC brick with a drag chute",
-        "source": "examples/nesc/vehicles/brick.yaml, CD raised to 1.2 (a chute)",
+        "source": "examples/nesc/vehicles/brick.yaml, C_D raised to 1.2 (a chute)",
         "mass_kg": brick.mass_kg,
         "inertia_kgm2": {"Ixx": inertia[0, 0], "Iyy": inertia[1, 1], "Izz": inertia[2, 2]},
         "reference": {"area_m2": 0.0206449135488000, "span_m": 0.101598984, "chord_m": 0.203201016},
-        "aerodynamics": {"model": "constant", "CD": CD_CHUTE, "Clp": -1.0, "Cmq": -1.0, "Cnr": -1.0},
+        "aerodynamics": {"model": "constant", "C_D": CD_CHUTE, "C_ell_p": -1.0, "C_m_q": -1.0, "C_n_r": -1.0},
     }
     return uavdyn.scenario_from_dict(d, name=ROOT / "examples/nesc/closed_loop_drop.yaml")
 
@@ -105,7 +105,7 @@ def main(argv: list[str] | None = None) -> int:
     v_terminal = math.sqrt(2.0 * mass * fc.local_gravity_mps2 / (fc.density_kgpm3 * area * CD_CHUTE))
     print(f"{scenario.vehicle.name}: {sim.steps} steps of {sim.step_s} s to t = {sim.t_s:.2f} s, "
           f"h = {fc.h_m:.1f} m ({sim.reason or 'stopped by the loop: descent settled'})")
-    print(f"airspeed {fc.airspeed_mps:.3f} m/s, terminal velocity sqrt(2 m g / (rho S CD)) = {v_terminal:.3f} m/s "
+    print(f"airspeed {fc.airspeed_mps:.3f} m/s, terminal velocity sqrt(2 m g / (rho S C_D)) = {v_terminal:.3f} m/s "
           f"at rho = {fc.density_kgpm3:.4f} kg/m^3")
     assert settled_for >= 1.0, "the descent did not settle before the ground"
     assert abs(fc.airspeed_mps / v_terminal - 1.0) < 5e-3, (fc.airspeed_mps, v_terminal)

@@ -29,7 +29,7 @@ def random_ball(rng: random.Random) -> dict:
             "inertia_kgm2": {"Ixx": a, "Iyy": b, "Izz": c},
             "reference": {"area_m2": rng.uniform(0.01, 2.0), "span_m": rng.uniform(0.1, 5.0),
                           "chord_m": rng.uniform(0.05, 1.0)},
-            "aerodynamics": {"model": "constant", "CD": rng.uniform(0.0, 1.0)},
+            "aerodynamics": {"model": "constant", "C_D": rng.uniform(0.0, 1.0)},
         },
         "earth": {"model": "flat"},
         "gravity": {"model": "constant", "g_mps2": rng.uniform(1.0, 20.0)},

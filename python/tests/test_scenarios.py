@@ -20,7 +20,7 @@ BALL = {
         "mass_kg": 2.0,
         "inertia_kgm2": {"Ixx": 0.1, "Iyy": 0.2, "Izz": 0.25},
         "reference": {"area_m2": 0.5, "span_m": 2.0, "chord_m": 0.25},
-        "aerodynamics": {"model": "constant", "CD": 0.05},
+        "aerodynamics": {"model": "constant", "C_D": 0.05},
     },
     "earth": {"model": "flat"},
     "gravity": {"model": "constant"},

@@ -163,13 +163,13 @@ AeroCoefficients BeardMcLainAero::calc_coefficients(const FlightCondition& fc) c
   const double ph = w.x() * b * half_inv_V, qh = w.y() * c * half_inv_V, rh = w.z() * b * half_inv_V;
   const double de = d.elevator, da = d.aileron, dr = d.rudder;
   AeroCoefficients k;
-  k.CL = lift_static(a.alpha, a.sin_alpha, a.cos_alpha) + p_.C_L_q * qh + p_.C_L_delta_e * de;
-  k.CD = calc_CD_alpha(a.alpha) + p_.C_D_q * qh + p_.C_D_delta_e * de;
-  k.Cm = p_.C_m_0 + p_.C_m_alpha * a.alpha + p_.C_m_q * qh + p_.C_m_delta_e * de;
-  k.CY = p_.C_Y_0 + p_.C_Y_beta * a.beta + p_.C_Y_p * ph + p_.C_Y_r * rh + p_.C_Y_delta_a * da + p_.C_Y_delta_r * dr;
-  k.Cl = p_.C_ell_0 + p_.C_ell_beta * a.beta + p_.C_ell_p * ph + p_.C_ell_r * rh + p_.C_ell_delta_a * da +
-         p_.C_ell_delta_r * dr;
-  k.Cn = p_.C_n_0 + p_.C_n_beta * a.beta + p_.C_n_p * ph + p_.C_n_r * rh + p_.C_n_delta_a * da + p_.C_n_delta_r * dr;
+  k.C_L = lift_static(a.alpha, a.sin_alpha, a.cos_alpha) + p_.C_L_q * qh + p_.C_L_delta_e * de;
+  k.C_D = calc_CD_alpha(a.alpha) + p_.C_D_q * qh + p_.C_D_delta_e * de;
+  k.C_m = p_.C_m_0 + p_.C_m_alpha * a.alpha + p_.C_m_q * qh + p_.C_m_delta_e * de;
+  k.C_Y = p_.C_Y_0 + p_.C_Y_beta * a.beta + p_.C_Y_p * ph + p_.C_Y_r * rh + p_.C_Y_delta_a * da + p_.C_Y_delta_r * dr;
+  k.C_ell = p_.C_ell_0 + p_.C_ell_beta * a.beta + p_.C_ell_p * ph + p_.C_ell_r * rh + p_.C_ell_delta_a * da +
+            p_.C_ell_delta_r * dr;
+  k.C_n = p_.C_n_0 + p_.C_n_beta * a.beta + p_.C_n_p * ph + p_.C_n_r * rh + p_.C_n_delta_a * da + p_.C_n_delta_r * dr;
   return k;
 }
 

@@ -76,16 +76,16 @@ void TableAeroParams::validate(const std::string& prefix) const {
     throw ConfigError(
         fmt::format("{}.force_axes = {}: must be wind or stability", prefix, static_cast<int>(force_axes)));
   }
-  const std::pair<const char*, const std::vector<AeroTableParams>*> lists[] = {{"CD", &CD}, {"CY", &CY}, {"CL", &CL},
-                                                                               {"Cl", &Cl}, {"Cm", &Cm}, {"Cn", &Cn}};
+  const std::pair<const char*, const std::vector<AeroTableParams>*> lists[] = {
+      {"C_D", &C_D}, {"C_Y", &C_Y}, {"C_L", &C_L}, {"C_ell", &C_ell}, {"C_m", &C_m}, {"C_n", &C_n}};
   for (const auto& [key, list] : lists) {
     for (std::size_t i = 0; i < list->size(); ++i) {
       (*list)[i].validate(fmt::format("{}.{}[{}]", prefix, key, i));
     }
   }
-  const std::pair<const char*, double> damping[] = {{"CDq", CDq}, {"CYp", CYp}, {"CYr", CYr},
-                                                    {"CLq", CLq}, {"Clp", Clp}, {"Clr", Clr},
-                                                    {"Cmq", Cmq}, {"Cnp", Cnp}, {"Cnr", Cnr}};
+  const std::pair<const char*, double> damping[] = {{"C_D_q", C_D_q}, {"C_Y_p", C_Y_p},     {"C_Y_r", C_Y_r},
+                                                    {"C_L_q", C_L_q}, {"C_ell_p", C_ell_p}, {"C_ell_r", C_ell_r},
+                                                    {"C_m_q", C_m_q}, {"C_n_p", C_n_p},     {"C_n_r", C_n_r}};
   for (const auto& [key, value] : damping) {
     require_finite(value, prefix + "." + key);
   }
@@ -98,24 +98,24 @@ void TableAeroParams::validate(const std::string& prefix) const {
 
 TableAero::TableAero(const TableAeroParams& params, const ReferenceGeometry& geometry)
     : force_axes_(params.force_axes),
-      CDq_(params.CDq),
-      CYp_(params.CYp),
-      CYr_(params.CYr),
-      CLq_(params.CLq),
-      Clp_(params.Clp),
-      Clr_(params.Clr),
-      Cmq_(params.Cmq),
-      Cnp_(params.Cnp),
-      Cnr_(params.Cnr),
+      C_D_q_(params.C_D_q),
+      C_Y_p_(params.C_Y_p),
+      C_Y_r_(params.C_Y_r),
+      C_L_q_(params.C_L_q),
+      C_ell_p_(params.C_ell_p),
+      C_ell_r_(params.C_ell_r),
+      C_m_q_(params.C_m_q),
+      C_n_p_(params.C_n_p),
+      C_n_r_(params.C_n_r),
       damping_min_airspeed_(params.damping_min_airspeed),
       p_BoP_B_(params.p_BoP_B),
       geo_(geometry) {
   const std::string prefix = "vehicle.aerodynamics";
   params.validate(prefix);
   geo_.validate();
-  const std::pair<const char*, const std::vector<AeroTableParams>*> lists[] = {{"CD", &params.CD}, {"CY", &params.CY},
-                                                                               {"CL", &params.CL}, {"Cl", &params.Cl},
-                                                                               {"Cm", &params.Cm}, {"Cn", &params.Cn}};
+  const std::pair<const char*, const std::vector<AeroTableParams>*> lists[] = {
+      {"C_D", &params.C_D},     {"C_Y", &params.C_Y}, {"C_L", &params.C_L},
+      {"C_ell", &params.C_ell}, {"C_m", &params.C_m}, {"C_n", &params.C_n}};
   for (std::size_t k = 0; k < terms_.size(); ++k) {
     const auto& [key, list] = lists[k];
     terms_[k].reserve(list->size());
@@ -171,12 +171,12 @@ AeroCoefficients TableAero::calc_coefficients(const FlightCondition& fc) const {
   const Vec3& w = fc.w_AB_B;
   const double ph = w.x() * b / (2.0 * V), qh = w.y() * c / (2.0 * V), rh = w.z() * b / (2.0 * V);
   AeroCoefficients k;
-  k.CD = sum_terms(terms_[kCD], v, shared) + CDq_ * qh;
-  k.CY = sum_terms(terms_[kCY], v, shared) + CYp_ * ph + CYr_ * rh;
-  k.CL = sum_terms(terms_[kCL], v, shared) + CLq_ * qh;
-  k.Cl = sum_terms(terms_[kCl], v, shared) + Clp_ * ph + Clr_ * rh;
-  k.Cm = sum_terms(terms_[kCm], v, shared) + Cmq_ * qh;
-  k.Cn = sum_terms(terms_[kCn], v, shared) + Cnp_ * ph + Cnr_ * rh;
+  k.C_D = sum_terms(terms_[kCD], v, shared) + C_D_q_ * qh;
+  k.C_Y = sum_terms(terms_[kCY], v, shared) + C_Y_p_ * ph + C_Y_r_ * rh;
+  k.C_L = sum_terms(terms_[kCL], v, shared) + C_L_q_ * qh;
+  k.C_ell = sum_terms(terms_[kCl], v, shared) + C_ell_p_ * ph + C_ell_r_ * rh;
+  k.C_m = sum_terms(terms_[kCm], v, shared) + C_m_q_ * qh;
+  k.C_n = sum_terms(terms_[kCn], v, shared) + C_n_p_ * ph + C_n_r_ * rh;
   return k;
 }
 
@@ -189,9 +189,9 @@ Wrench TableAero::calc_wrench(const FlightCondition& fc, const Controls& u, cons
   if (force_axes_ == AeroForceAxes::stability) {
     F_P_B = calc_stability_axes_wrench(k, qS, geo_.span, geo_.chord, a.cos_alpha, a.sin_alpha);
   } else {
-    const Vec3 F_W(-k.CD * qS, k.CY * qS, -k.CL * qS);
+    const Vec3 F_W(-k.C_D * qS, k.C_Y * qS, -k.C_L * qS);
     F_P_B.F_B = calc_R_WB(a.cos_alpha, a.sin_alpha, a.cos_beta, a.sin_beta).transpose() * F_W;
-    F_P_B.M_B = Vec3(qS * geo_.span * k.Cl, qS * geo_.chord * k.Cm, qS * geo_.span * k.Cn);
+    F_P_B.M_B = Vec3(qS * geo_.span * k.C_ell, qS * geo_.chord * k.C_m, qS * geo_.span * k.C_n);
   }
   shift_to_cg(F_P_B, p_BoP_B_);  // now about Bo
   return F_P_B;

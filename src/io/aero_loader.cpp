@@ -18,18 +18,25 @@ namespace {
 
 enum class AeroModel { constant, beard_mclain, table };
 
-// Keys of each model (the mapping allows their union; a key of another model is an error that
-// names the model it belongs to). Shared by all: model, damping_min_airspeed_mps, reference_point_m.
-constexpr std::string_view kConstantAndTable[] = {"CD",  "CY",  "CL",  "Cl",  "Cm", "Cn",
-                                                  "Clp", "Clr", "Cmq", "Cnp", "Cnr"};
-constexpr std::string_view kTableOnly[] = {"force_axes", "CDq", "CYp", "CYr", "CLq"};
-constexpr std::string_view kBeardMcLain[] = {
-    "C_L_0",         "C_L_alpha", "C_L_q",       "C_L_delta_e", "C_D_0",     "C_D_alpha",
-    "C_D_p",         "C_D_q",     "C_D_delta_e", "C_m_0",       "C_m_alpha", "C_m_q",
-    "C_m_delta_e",   "C_Y_0",     "C_Y_beta",    "C_Y_p",       "C_Y_r",     "C_Y_delta_a",
-    "C_Y_delta_r",   "C_ell_0",   "C_ell_beta",  "C_ell_p",     "C_ell_r",   "C_ell_delta_a",
-    "C_ell_delta_r", "C_n_0",     "C_n_beta",    "C_n_p",       "C_n_r",     "C_n_delta_a",
-    "C_n_delta_r",   "M",         "alpha0_deg",  "alpha0_rad",  "e_oswald",  "drag_model"};
+// Keys of each model, in the notation of Beard & McLain (C_<axis>[_<variable>]) for all three
+// (the mapping allows their union; a key of another model is an error that names the models it
+// belongs to). Shared by all: model, damping_min_airspeed_mps, reference_point_m and the damping
+// derivatives C_ell_p, C_ell_r, C_m_q, C_n_p, C_n_r.
+constexpr std::string_view kConstantAndTable[] = {"C_D", "C_Y", "C_L", "C_ell", "C_m", "C_n"};
+constexpr std::string_view kTableAndBeardMcLain[] = {"C_D_q", "C_Y_p", "C_Y_r", "C_L_q"};
+constexpr std::string_view kTableOnly[] = {"force_axes"};
+constexpr std::string_view kBeardMcLainOnly[] = {
+    "C_L_0",       "C_L_alpha",  "C_L_delta_e",   "C_D_0",         "C_D_alpha", "C_D_p",       "C_D_delta_e",
+    "C_m_0",       "C_m_alpha",  "C_m_delta_e",   "C_Y_0",         "C_Y_beta",  "C_Y_delta_a", "C_Y_delta_r",
+    "C_ell_0",     "C_ell_beta", "C_ell_delta_a", "C_ell_delta_r", "C_n_0",     "C_n_beta",    "C_n_delta_a",
+    "C_n_delta_r", "M",          "alpha0_deg",    "alpha0_rad",    "e_oswald",  "drag_model"};
+
+// The keys of the constant and table models before they took the Beard & McLain names (issue #12):
+// refused with the new name, the one place that maps old to new.
+constexpr RenamedKey kRenamedKeys[] = {{"CD", "C_D"},    {"CY", "C_Y"},    {"CL", "C_L"},      {"Cl", "C_ell"},
+                                       {"Cm", "C_m"},    {"Cn", "C_n"},    {"CDq", "C_D_q"},   {"CYp", "C_Y_p"},
+                                       {"CYr", "C_Y_r"}, {"CLq", "C_L_q"}, {"Clp", "C_ell_p"}, {"Clr", "C_ell_r"},
+                                       {"Cmq", "C_m_q"}, {"Cnp", "C_n_p"}, {"Cnr", "C_n_r"}};
 
 template <std::size_t N>
 void forbid_all(const MapReader& r, const std::string_view (&keys)[N], std::string_view reason) {
@@ -43,19 +50,20 @@ void forbid_all(const MapReader& r, const std::string_view (&keys)[N], std::stri
 
 ConstantAeroParams read_constant(const MapReader& r) {
   forbid_all(r, kTableOnly, "applies only to model table");
-  forbid_all(r, kBeardMcLain, "applies only to model beard_mclain");
+  forbid_all(r, kTableAndBeardMcLain, "applies only to models table and beard_mclain");
+  forbid_all(r, kBeardMcLainOnly, "applies only to model beard_mclain");
   ConstantAeroParams a;
-  a.CD = r.number_or("CD", 0.0);
-  a.CY = r.number_or("CY", 0.0);
-  a.CL = r.number_or("CL", 0.0);
-  a.Cl = r.number_or("Cl", 0.0);
-  a.Cm = r.number_or("Cm", 0.0);
-  a.Cn = r.number_or("Cn", 0.0);
-  a.Clp = r.number_or("Clp", 0.0);
-  a.Clr = r.number_or("Clr", 0.0);
-  a.Cmq = r.number_or("Cmq", 0.0);
-  a.Cnp = r.number_or("Cnp", 0.0);
-  a.Cnr = r.number_or("Cnr", 0.0);
+  a.C_D = r.number_or("C_D", 0.0);
+  a.C_Y = r.number_or("C_Y", 0.0);
+  a.C_L = r.number_or("C_L", 0.0);
+  a.C_ell = r.number_or("C_ell", 0.0);
+  a.C_m = r.number_or("C_m", 0.0);
+  a.C_n = r.number_or("C_n", 0.0);
+  a.C_ell_p = r.number_or("C_ell_p", 0.0);
+  a.C_ell_r = r.number_or("C_ell_r", 0.0);
+  a.C_m_q = r.number_or("C_m_q", 0.0);
+  a.C_n_p = r.number_or("C_n_p", 0.0);
+  a.C_n_r = r.number_or("C_n_r", 0.0);
   a.damping_min_airspeed = r.number_or("damping_min_airspeed_mps", a.damping_min_airspeed);
   a.p_BoP_B = r.vec3_or("reference_point_m", Vec3::Zero(), "x, y, z in B");
   r.validated([&](const std::string& prefix) { a.validate(prefix); });
@@ -246,27 +254,27 @@ std::vector<AeroTableParams> read_tables(const MapReader& r, std::string_view ke
 }
 
 TableAeroParams read_table_aero(const MapReader& r) {
-  forbid_all(r, kBeardMcLain, "applies only to model beard_mclain");
+  forbid_all(r, kBeardMcLainOnly, "applies only to model beard_mclain");
   TableAeroParams a;
   if (const auto axes = r.find("force_axes")) {
     a.force_axes =
         axes->choice<AeroForceAxes>({{"wind", AeroForceAxes::wind}, {"stability", AeroForceAxes::stability}});
   }
-  a.CD = read_tables(r, "CD");
-  a.CY = read_tables(r, "CY");
-  a.CL = read_tables(r, "CL");
-  a.Cl = read_tables(r, "Cl");
-  a.Cm = read_tables(r, "Cm");
-  a.Cn = read_tables(r, "Cn");
-  a.CDq = r.number_or("CDq", 0.0);
-  a.CYp = r.number_or("CYp", 0.0);
-  a.CYr = r.number_or("CYr", 0.0);
-  a.CLq = r.number_or("CLq", 0.0);
-  a.Clp = r.number_or("Clp", 0.0);
-  a.Clr = r.number_or("Clr", 0.0);
-  a.Cmq = r.number_or("Cmq", 0.0);
-  a.Cnp = r.number_or("Cnp", 0.0);
-  a.Cnr = r.number_or("Cnr", 0.0);
+  a.C_D = read_tables(r, "C_D");
+  a.C_Y = read_tables(r, "C_Y");
+  a.C_L = read_tables(r, "C_L");
+  a.C_ell = read_tables(r, "C_ell");
+  a.C_m = read_tables(r, "C_m");
+  a.C_n = read_tables(r, "C_n");
+  a.C_D_q = r.number_or("C_D_q", 0.0);
+  a.C_Y_p = r.number_or("C_Y_p", 0.0);
+  a.C_Y_r = r.number_or("C_Y_r", 0.0);
+  a.C_L_q = r.number_or("C_L_q", 0.0);
+  a.C_ell_p = r.number_or("C_ell_p", 0.0);
+  a.C_ell_r = r.number_or("C_ell_r", 0.0);
+  a.C_m_q = r.number_or("C_m_q", 0.0);
+  a.C_n_p = r.number_or("C_n_p", 0.0);
+  a.C_n_r = r.number_or("C_n_r", 0.0);
   a.damping_min_airspeed = r.number_or("damping_min_airspeed_mps", a.damping_min_airspeed);
   a.p_BoP_B = r.vec3_or("reference_point_m", Vec3::Zero(), "x, y, z in B");
   r.validated([&](const std::string& prefix) { a.validate(prefix); });
@@ -276,17 +284,22 @@ TableAeroParams read_table_aero(const MapReader& r) {
 }  // namespace
 
 AeroParams read_aerodynamics(const Value& value) {
-  const MapReader r(value, {"model", "damping_min_airspeed_mps", "reference_point_m",
-                            // constant and table
-                            "CD", "CY", "CL", "Cl", "Cm", "Cn", "Clp", "Clr", "Cmq", "Cnp", "Cnr",
-                            // table
-                            "force_axes", "CDq", "CYp", "CYr", "CLq",
-                            // beard_mclain
-                            "C_L_0", "C_L_alpha", "C_L_q", "C_L_delta_e", "C_D_0", "C_D_alpha", "C_D_p", "C_D_q",
-                            "C_D_delta_e", "C_m_0", "C_m_alpha", "C_m_q", "C_m_delta_e", "C_Y_0", "C_Y_beta", "C_Y_p",
-                            "C_Y_r", "C_Y_delta_a", "C_Y_delta_r", "C_ell_0", "C_ell_beta", "C_ell_p", "C_ell_r",
-                            "C_ell_delta_a", "C_ell_delta_r", "C_n_0", "C_n_beta", "C_n_p", "C_n_r", "C_n_delta_a",
-                            "C_n_delta_r", "M", "alpha0_deg", "alpha0_rad", "e_oswald", "drag_model"});
+  const MapReader r(value,
+                    {"model", "damping_min_airspeed_mps", "reference_point_m",
+                     // all models
+                     "C_ell_p", "C_ell_r", "C_m_q", "C_n_p", "C_n_r",
+                     // constant and table
+                     "C_D", "C_Y", "C_L", "C_ell", "C_m", "C_n",
+                     // table and beard_mclain
+                     "C_D_q", "C_Y_p", "C_Y_r", "C_L_q",
+                     // table
+                     "force_axes",
+                     // beard_mclain
+                     "C_L_0", "C_L_alpha", "C_L_delta_e", "C_D_0", "C_D_alpha", "C_D_p", "C_D_delta_e", "C_m_0",
+                     "C_m_alpha", "C_m_delta_e", "C_Y_0", "C_Y_beta", "C_Y_delta_a", "C_Y_delta_r", "C_ell_0",
+                     "C_ell_beta", "C_ell_delta_a", "C_ell_delta_r", "C_n_0", "C_n_beta", "C_n_delta_a", "C_n_delta_r",
+                     "M", "alpha0_deg", "alpha0_rad", "e_oswald", "drag_model"},
+                    kRenamedKeys);
   const AeroModel model = r.require("model").choice<AeroModel>(
       {{"constant", AeroModel::constant}, {"beard_mclain", AeroModel::beard_mclain}, {"table", AeroModel::table}});
   switch (model) {

@@ -19,6 +19,6 @@ inertia_kgm2: {Ixx: 4.88094461388, Iyy: 4.88094461388, Izz: 4.88094461388}
 reference: {area_m2: 0.01824146545248, span_m: 0.1524, chord_m: 0.1524}
 aerodynamics:
   model: constant
-  CD: 0.1
+  C_D: 0.1
   damping_min_airspeed_mps: 0.1524
   reference_point_m: [0, 0, 0]

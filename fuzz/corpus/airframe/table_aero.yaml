@@ -5,16 +5,16 @@ reference: {area_m2: 0.4, span_m: 2.0, chord_m: 0.2}
 aerodynamics:
   model: table
   force_axes: stability
-  CD:
+  C_D:
     - axes:
         - {variable: alpha, breakpoints_deg: [-10, 0, 10, 20]}
       values: [0.05, 0.02, 0.05, 0.2]
-  CY:
+  C_Y:
     - axes:
         - {variable: beta, breakpoints_rad: [-0.3, 0.3]}
         - {variable: rudder, breakpoints_deg: [-20, 20]}
       values: [0.3, 0.25, -0.25, -0.3]
-  CL:
+  C_L:
     - axes:
         - {variable: alpha, breakpoints_deg: [-10, 0, 10]}
       values: [-0.6, 0.2, 1.0]
@@ -22,32 +22,32 @@ aerodynamics:
         - {variable: elevator, breakpoints_rad: [-0.5, 0.5]}
         - {variable: mach, breakpoints: [0.0, 0.5]}
       values: [-0.1, -0.2, 0.1, 0.2]
-  Cl:
+  C_ell:
     - axes:
         - {variable: aileron, breakpoints_deg: [-20, 20]}
         - {variable: beta, breakpoints_deg: [-10, 10]}
         - {variable: flaps, breakpoints_deg: [0, 30]}
       values: [0.1, 0.1, 0.12, 0.12, -0.1, -0.1, -0.12, -0.12]
-  Cm:
+  C_m:
     - axes:
         - {variable: alpha, breakpoints_deg: [-10, 10]}
         - {variable: elevator, breakpoints_deg: [-20, 20]}
         - {variable: mach, breakpoints: [0, 0.3]}
         - {variable: flaps, breakpoints_deg: [0, 30]}
       values: [0.2, 0.2, 0.2, 0.2, -0.2, -0.2, -0.2, -0.2, 0.1, 0.1, 0.1, 0.1, -0.3, -0.3, -0.3, -0.3]
-  Cn:
+  C_n:
     - axes:
         - {variable: beta, breakpoints_deg: [-10, 10]}
       values: [-0.02, 0.02]
-  CDq: 0.0
-  CYp: 0.0
-  CYr: 0.1
-  CLq: 4.0
-  Clp: -0.5
-  Clr: 0.1
-  Cmq: -10.0
-  Cnp: -0.05
-  Cnr: -0.1
+  C_D_q: 0.0
+  C_Y_p: 0.0
+  C_Y_r: 0.1
+  C_L_q: 4.0
+  C_ell_p: -0.5
+  C_ell_r: 0.1
+  C_m_q: -10.0
+  C_n_p: -0.05
+  C_n_r: -0.1
   damping_min_airspeed_mps: 0.5
   reference_point_m: [0.01, 0, 0]
 propulsion:

@@ -6,12 +6,12 @@ vehicle:
   reference: {area_m2: 0.0206449135488000, span_m: 0.101598984, chord_m: 0.203201016}
   aerodynamics:
     model: constant
-    CD: 0.0
-    Clp: 0.0
-    Clr: 0.0
-    Cmq: 0.0
-    Cnp: 0.0
-    Cnr: 0.0
+    C_D: 0.0
+    C_ell_p: 0.0
+    C_ell_r: 0.0
+    C_m_q: 0.0
+    C_n_p: 0.0
+    C_n_r: 0.0
     damping_min_airspeed_mps: 0.1524
     reference_point_m: [0, 0, 0]
 earth:

@@ -6,12 +6,12 @@ vehicle:                  # the brick of vehicles/brick.yaml with CD = 0 (the ca
   reference: {area_m2: 0.0206449135488000, span_m: 0.101598984, chord_m: 0.203201016}
   aerodynamics:
     model: constant
-    CD: 0.0
-    Clp: -1.0
-    Clr: 0.0
-    Cmq: -1.0
-    Cnp: 0.0
-    Cnr: -1.0
+    C_D: 0.0
+    C_ell_p: -1.0
+    C_ell_r: 0.0
+    C_m_q: -1.0
+    C_n_p: 0.0
+    C_n_r: -1.0
     damping_min_airspeed_mps: 0.1524
     reference_point_m: [0, 0, 0]
 earth:

@@ -6,7 +6,7 @@ vehicle:
   reference: {area_m2: 0.01824146545248, span_m: 0.1524, chord_m: 0.1524}
   aerodynamics:
     model: constant
-    CD: 0.1
+    C_D: 0.1
     damping_min_airspeed_mps: 0.1524
     reference_point_m: [0, 0, 0]
 earth:

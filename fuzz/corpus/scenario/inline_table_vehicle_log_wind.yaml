@@ -5,12 +5,12 @@ vehicle:
   reference: {area_m2: 0.4, span_m: 2.0, chord_m: 0.2}
   aerodynamics:
     model: table
-    CL:
+    C_L:
       - axes:
           - {variable: alpha, breakpoints_deg: [-10, 0, 10]}
           - {variable: elevator, breakpoints_deg: [-20, 20]}
         values: [-0.7, -0.5, 0.1, 0.3, 0.9, 1.1]
-    Cmq: -8
+    C_m_q: -8
   propulsion:
     - {name: p1, model: simple, S_prop_m2: 0.03, C_prop: 1, k_motor_mps: 20}
     - {name: p2, model: simple, S_prop_m2: 0.03, C_prop: 1, k_motor_mps: 20, position_m: [0, 0.5, 0], thrust_axis: [1, 0, 0], spin: -1}

@@ -4,17 +4,17 @@ inertia_kgm2: {Ixx: 1.0, Iyy: 1.2, Izz: 2.0}
 reference: {area_m2: 0.7, span_m: 3.0, chord_m: 0.24}
 aerodynamics:
   model: constant
-  CD: 0.05
-  CY: 0.0
-  CL: 0.4
-  Cl: 0
-  Cm: 0
-  Cn: 0
-  Clp: -0.4
-  Clr: 0.05
-  Cmq: -20
-  Cnp: -0.02
-  Cnr: -0.08
+  C_D: 0.05
+  C_Y: 0.0
+  C_L: 0.4
+  C_ell: 0
+  C_m: 0
+  C_n: 0
+  C_ell_p: -0.4
+  C_ell_r: 0.05
+  C_m_q: -20
+  C_n_p: -0.02
+  C_n_r: -0.08
 propulsion:
   - name: m0
     model: motor_propeller

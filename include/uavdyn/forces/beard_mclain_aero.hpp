@@ -87,13 +87,13 @@ ReferenceGeometry aerosonde_geometry();
 ///   sigma(a) = (1 + e^-M(a-a0) + e^M(a+a0)) / ((1 + e^-M(a-a0)) (1 + e^M(a+a0)))
 ///   C_L(a)   = (1 - sigma) (C_L_0 + C_L_alpha a) + sigma 2 sign(a) sin^2(a) cos(a)
 ///   C_D(a)   = C_D_p + (C_L_0 + C_L_alpha a)^2 / (pi e AR)     or   C_D_0 + C_D_alpha a
-///   CL = C_L(a) + C_L_q q' + C_L_delta_e de,   CD = C_D(a) + C_D_q q' + C_D_delta_e de
-///   CY = C_Y_0 + C_Y_beta beta + C_Y_p p' + C_Y_r r' + C_Y_delta_a da + C_Y_delta_r dr
-///   Cl, Cn likewise with C_ell_*, C_n_*;   Cm = C_m_0 + C_m_alpha a + C_m_q q' + C_m_delta_e de
+///   C_L = C_L(a) + C_L_q q' + C_L_delta_e de,   C_D = C_D(a) + C_D_q q' + C_D_delta_e de
+///   C_Y = C_Y_0 + C_Y_beta beta + C_Y_p p' + C_Y_r r' + C_Y_delta_a da + C_Y_delta_r dr
+///   C_ell, C_n likewise with C_ell_*, C_n_*;   C_m = C_m_0 + C_m_alpha a + C_m_q q' + C_m_delta_e de
 ///
 /// Forces in stability axes turned to B (calc_stability_axes_wrench): fx = -D cos a + L sin a,
-/// fy = qbar S CY, fz = -D sin a - L cos a with D = qbar S CD, L = qbar S CL; moments about P
-/// (qbar S b Cl, qbar S c Cm, qbar S b Cn); the wrench is then moved to Bo (shift_to_cg).
+/// fy = qbar S C_Y, fz = -D sin a - L cos a with D = qbar S C_D, L = qbar S C_L; moments about P
+/// (qbar S b C_ell, qbar S c C_m, qbar S b C_n); the wrench is then moved to Bo (shift_to_cg).
 /// Valid for the small-aircraft regime of the book (incompressible, |beta| small); the sigmoid
 /// blends to the flat-plate lift past |alpha| = alpha0.
 class BeardMcLainAero final : public ForceComponent {
@@ -103,7 +103,7 @@ class BeardMcLainAero final : public ForceComponent {
 
   std::string_view name() const override { return "aero"; }
 
-  /// The six coefficients at fc (CD, CY, CL in stability axes; moments about body axes at P).
+  /// The six coefficients at fc (C_D, C_Y, C_L in stability axes; moments about body axes at P).
   AeroCoefficients calc_coefficients(const FlightCondition& fc) const;
   /// Wrench about Bo, in B. Reads fc only (u and x unused). Does not allocate.
   Wrench calc_wrench(const FlightCondition& fc, const Controls& u, const StateVector& x) const override;

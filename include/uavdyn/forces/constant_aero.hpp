@@ -23,13 +23,13 @@ struct ReferenceGeometry {
 /// Coefficients of the constant model (in a vehicle file: `aerodynamics: {model: constant, ...}`,
 /// every coefficient optional, default 0).
 struct ConstantAeroParams {
-  double CD = 0.0;  ///< drag, along -x_W
-  double CY = 0.0;  ///< side force, along +y_W
-  double CL = 0.0;  ///< lift, along -z_W
-  double Cl = 0.0;  ///< rolling moment, about x_B
-  double Cm = 0.0;  ///< pitching moment, about y_B
-  double Cn = 0.0;  ///< yawing moment, about z_B
-  double Clp = 0.0, Clr = 0.0, Cmq = 0.0, Cnp = 0.0, Cnr = 0.0;  ///< damping derivatives (1/rad)
+  double C_D = 0.0;                                                            ///< drag, along -x_W
+  double C_Y = 0.0;                                                            ///< side force, along +y_W
+  double C_L = 0.0;                                                            ///< lift, along -z_W
+  double C_ell = 0.0;                                                          ///< rolling moment, about x_B
+  double C_m = 0.0;                                                            ///< pitching moment, about y_B
+  double C_n = 0.0;                                                            ///< yawing moment, about z_B
+  double C_ell_p = 0.0, C_ell_r = 0.0, C_m_q = 0.0, C_n_p = 0.0, C_n_r = 0.0;  ///< damping derivatives (1/rad)
   /// Floor of the airspeed in the non-dimensional rates p b / (2 V) etc. (m/s); the DAVE-ML
   /// models use 0.5 ft/s. Key damping_min_airspeed_mps.
   double damping_min_airspeed = 0.1524;
@@ -39,8 +39,8 @@ struct ConstantAeroParams {
   void validate(const std::string& prefix = "vehicle.aerodynamics") const;
 };
 
-/// F_W = qbar S (-CD, CY, -CL), F_B = R_WB^T F_W;
-/// M_P_B = qbar S (b (Cl + Clp p' + Clr r'), c (Cm + Cmq q'), b (Cn + Cnp p' + Cnr r')),
+/// F_W = qbar S (-C_D, C_Y, -C_L), F_B = R_WB^T F_W;
+/// M_P_B = qbar S (b (C_ell + C_ell_p p' + C_ell_r r'), c (C_m + C_m_q q'), b (C_n + C_n_p p' + C_n_r r')),
 /// with p' = p b / (2 V'), q' = q c / (2 V'), r' = r b / (2 V'), V' = max(Va, floor), and (p, q, r)
 /// the body rates relative to the air mass; the wrench is then moved from P to Bo.
 class ConstantAero final : public ForceComponent {

@@ -38,7 +38,7 @@ std::string lagged_scenario(double tau, double step) {
   mass_kg: 2.0
   inertia_kgm2: {Ixx: 0.1, Iyy: 0.2, Izz: 0.25}
   reference: {area_m2: 0.5, span_m: 2.0, chord_m: 0.25}
-  aerodynamics: {model: constant, CD: 0.0}
+  aerodynamics: {model: constant, C_D: 0.0}
   controls:
     mixer: conventional
     elevator: {min_deg: -30, max_deg: 30, time_constant_s: )" +

@@ -50,8 +50,8 @@ Model make_model(const Variant& v) {
   std::vector<std::unique_ptr<ForceComponent>> comps;
   if (v.aero) {
     ConstantAeroParams aero;
-    aero.CD = 0.05;
-    aero.CL = 0.4;
+    aero.C_D = 0.05;
+    aero.C_L = 0.4;
     comps.push_back(std::make_unique<ConstantAero>(aero, ReferenceGeometry{0.5, 2.0, 0.25}));
   }
   return Model(RigidBody(MassProperties{}), env, std::move(comps));

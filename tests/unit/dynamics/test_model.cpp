@@ -29,7 +29,7 @@ Model make_model(EarthKind kind, const Vec3& wind_N = Vec3::Zero()) {
   wp.steady_N = wind_N;
   env.wind = WindModel(wp);
   ConstantAeroParams aero;
-  aero.CD = 0.1;
+  aero.C_D = 0.1;
   std::vector<std::unique_ptr<ForceComponent>> components;
   components.push_back(std::make_unique<ConstantAero>(aero, ReferenceGeometry{0.018241, 1.0, 1.0}));
   return Model(RigidBody(mp), env, std::move(components));

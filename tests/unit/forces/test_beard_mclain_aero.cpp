@@ -224,7 +224,7 @@ TEST(BeardMcLainAero, DragModels) {
   const BeardMcLainAero with_terms(p, geo);
   const FlightCondition fc = make_flight_condition(20.0, 0.1, 0.0, Vec3(0.0, 0.4, 0.0), -0.1, 0.0, 0.0);
   const double qh = 0.4 * geo.chord / (2.0 * 20.0);
-  EXPECT_NEAR(with_terms.calc_coefficients(fc).CD, p.C_D_0 + p.C_D_alpha * 0.1 + 0.5 * qh + 0.02 * -0.1, 1e-15);
+  EXPECT_NEAR(with_terms.calc_coefficients(fc).C_D, p.C_D_0 + p.C_D_alpha * 0.1 + 0.5 * qh + 0.02 * -0.1, 1e-15);
 }
 
 TEST(BeardMcLainAero, RateAndControlTermsUseTheNonDimensionalRates) {
@@ -237,15 +237,15 @@ TEST(BeardMcLainAero, RateAndControlTermsUseTheNonDimensionalRates) {
   const AeroCoefficients k = aero.calc_coefficients(make_flight_condition(Va, a, b, w, de, da, dr));
   const double ph = w.x() * geo.span / (2 * Va), qh = w.y() * geo.chord / (2 * Va), rh = w.z() * geo.span / (2 * Va);
   constexpr double kTol = 1e-14;  // sums of < 8 terms below 1 in magnitude
-  EXPECT_NEAR(k.CL, book_CL(a, p) + p.C_L_q * qh + p.C_L_delta_e * de, kTol);
-  EXPECT_NEAR(k.Cm, p.C_m_0 + p.C_m_alpha * a + p.C_m_q * qh + p.C_m_delta_e * de, kTol);
-  EXPECT_NEAR(k.CY, p.C_Y_0 + p.C_Y_beta * b + p.C_Y_p * ph + p.C_Y_r * rh + p.C_Y_delta_a * da + p.C_Y_delta_r * dr,
+  EXPECT_NEAR(k.C_L, book_CL(a, p) + p.C_L_q * qh + p.C_L_delta_e * de, kTol);
+  EXPECT_NEAR(k.C_m, p.C_m_0 + p.C_m_alpha * a + p.C_m_q * qh + p.C_m_delta_e * de, kTol);
+  EXPECT_NEAR(k.C_Y, p.C_Y_0 + p.C_Y_beta * b + p.C_Y_p * ph + p.C_Y_r * rh + p.C_Y_delta_a * da + p.C_Y_delta_r * dr,
               kTol);
   EXPECT_NEAR(
-      k.Cl,
+      k.C_ell,
       p.C_ell_0 + p.C_ell_beta * b + p.C_ell_p * ph + p.C_ell_r * rh + p.C_ell_delta_a * da + p.C_ell_delta_r * dr,
       kTol);
-  EXPECT_NEAR(k.Cn, p.C_n_0 + p.C_n_beta * b + p.C_n_p * ph + p.C_n_r * rh + p.C_n_delta_a * da + p.C_n_delta_r * dr,
+  EXPECT_NEAR(k.C_n, p.C_n_0 + p.C_n_beta * b + p.C_n_p * ph + p.C_n_r * rh + p.C_n_delta_a * da + p.C_n_delta_r * dr,
               kTol);
 }
 
@@ -255,15 +255,15 @@ TEST(BeardMcLainAero, ForcesAreLiftAndDragTurnedFromStabilityAxes) {
     const FlightCondition fc = make_flight_condition(30.0, a, 0.1, Vec3(0.1, 0.2, -0.1), 0.05, 0.02, 0.01);
     const AeroCoefficients k = aero.calc_coefficients(fc);
     const double qS = fc.qbar * 0.55;
-    const double L = qS * k.CL, D = qS * k.CD;
+    const double L = qS * k.C_L, D = qS * k.C_D;
     const Wrench w = aero.calc_wrench(fc, Controls{}, kNoState);
     const double tol = 1e-12 * qS;
     EXPECT_NEAR(w.F_B.x(), -D * std::cos(a) + L * std::sin(a), tol);
-    EXPECT_NEAR(w.F_B.y(), qS * k.CY, tol);
+    EXPECT_NEAR(w.F_B.y(), qS * k.C_Y, tol);
     EXPECT_NEAR(w.F_B.z(), -D * std::sin(a) - L * std::cos(a), tol);
-    EXPECT_NEAR(w.M_B.x(), qS * 2.8956 * k.Cl, tol);
-    EXPECT_NEAR(w.M_B.y(), qS * 0.18994 * k.Cm, tol);
-    EXPECT_NEAR(w.M_B.z(), qS * 2.8956 * k.Cn, tol);
+    EXPECT_NEAR(w.M_B.x(), qS * 2.8956 * k.C_ell, tol);
+    EXPECT_NEAR(w.M_B.y(), qS * 0.18994 * k.C_m, tol);
+    EXPECT_NEAR(w.M_B.z(), qS * 2.8956 * k.C_n, tol);
     // Lift is perpendicular to the air-relative velocity's projection on the symmetry plane.
     const Vec3 lift_B = Vec3(std::sin(a), 0.0, -std::cos(a)) * L;
     EXPECT_NEAR(lift_B.dot(Vec3(std::cos(a), 0.0, std::sin(a))), 0.0, tol);

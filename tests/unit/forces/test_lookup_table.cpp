@@ -182,8 +182,8 @@ TEST(LookupTable, ValidationMessages) {
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(message_of([&] { make({}, {}).validate("aero.CL[0]"); }),
-            "aero.CL[0].breakpoints: 0 dimensions: must have 1 to 4");
+  EXPECT_EQ(message_of([&] { make({}, {}).validate("aero.C_L[0]"); }),
+            "aero.C_L[0].breakpoints: 0 dimensions: must have 1 to 4");
   EXPECT_EQ(message_of([&] {
               make({{0, 1}, {0, 1}, {0, 1}, {0, 1}, {0, 1}}, std::vector<double>(32, 0.0)).validate("t");
             }),
@@ -215,9 +215,9 @@ TEST(LookupTable, ValidationMessages) {
   EXPECT_EQ(message_of([&] { make({{0, 1}}, {0, inf}).validate("t"); }), "t.values[1] = inf: must be finite");
   // The constructor validates with its prefix.
   EXPECT_EQ(message_of([&] {
-              LookupTable(make({{0, 1}}, {nan, 0}), "vehicle.aerodynamics.CD[2]");
+              LookupTable(make({{0, 1}}, {nan, 0}), "vehicle.aerodynamics.C_D[2]");
             }),
-            "vehicle.aerodynamics.CD[2].values[0] = nan: must be finite");
+            "vehicle.aerodynamics.C_D[2].values[0] = nan: must be finite");
   EXPECT_NO_THROW(make({{0, 1}}, {0, 1}).validate("t"));
 }
 

@@ -60,7 +60,7 @@ struct Grid {
 };
 
 /// Tables sampled from the B&M model: all six coefficients on the (alpha, beta, elevator) grid at
-/// zero rates and zero aileron and rudder, plus (aileron, rudder) increments for CY, Cl, Cn; the
+/// zero rates and zero aileron and rudder, plus (aileron, rudder) increments for C_Y, C_ell, C_n; the
 /// rate derivatives copied as damping terms; forces in stability axes as in B&M.
 TableAeroParams tables_from(const BeardMcLainAero& bm, const Grid& g) {
   TableAeroParams t;
@@ -85,15 +85,16 @@ TableAeroParams tables_from(const BeardMcLainAero& bm, const Grid& g) {
         p.table.values.push_back(bm.calc_coefficients(make_flight_condition(25.0, 0, 0, Vec3::Zero(), 0, da, dr)).*k - at_zero);
     return p;
   };
-  t.CD = {three_d(&AeroCoefficients::CD)};
-  t.CL = {three_d(&AeroCoefficients::CL)};
-  t.Cm = {three_d(&AeroCoefficients::Cm)};
-  t.CY = {three_d(&AeroCoefficients::CY), controls(&AeroCoefficients::CY)};
-  t.Cl = {three_d(&AeroCoefficients::Cl), controls(&AeroCoefficients::Cl)};
-  t.Cn = {three_d(&AeroCoefficients::Cn), controls(&AeroCoefficients::Cn)};
+  t.C_D = {three_d(&AeroCoefficients::C_D)};
+  t.C_L = {three_d(&AeroCoefficients::C_L)};
+  t.C_m = {three_d(&AeroCoefficients::C_m)};
+  t.C_Y = {three_d(&AeroCoefficients::C_Y), controls(&AeroCoefficients::C_Y)};
+  t.C_ell = {three_d(&AeroCoefficients::C_ell), controls(&AeroCoefficients::C_ell)};
+  t.C_n = {three_d(&AeroCoefficients::C_n), controls(&AeroCoefficients::C_n)};
   const BeardMcLainAeroParams& p = bm.params();
-  t.CDq = p.C_D_q, t.CLq = p.C_L_q, t.Cmq = p.C_m_q;
-  t.CYp = p.C_Y_p, t.CYr = p.C_Y_r, t.Clp = p.C_ell_p, t.Clr = p.C_ell_r, t.Cnp = p.C_n_p, t.Cnr = p.C_n_r;
+  t.C_D_q = p.C_D_q, t.C_L_q = p.C_L_q, t.C_m_q = p.C_m_q;
+  t.C_Y_p = p.C_Y_p, t.C_Y_r = p.C_Y_r, t.C_ell_p = p.C_ell_p, t.C_ell_r = p.C_ell_r, t.C_n_p = p.C_n_p,
+  t.C_n_r = p.C_n_r;
   t.damping_min_airspeed = p.damping_min_airspeed;
   return t;
 }
@@ -161,12 +162,12 @@ TEST_F(TableFromBeardMcLain, ExactAtTheGridPoints) {
       for (double e : grid_.elevator) {
         const FlightCondition fc = make_flight_condition(25.0, grid_.alpha[i], b, Vec3::Zero(), e, 0.0, 0.0);
         const AeroCoefficients kt = table_.calc_coefficients(fc), kb = bm_.calc_coefficients(fc);
-        ASSERT_EQ(kt.CD, kb.CD);
-        ASSERT_EQ(kt.CY, kb.CY);
-        ASSERT_EQ(kt.CL, kb.CL);
-        ASSERT_EQ(kt.Cl, kb.Cl);
-        ASSERT_EQ(kt.Cm, kb.Cm);
-        ASSERT_EQ(kt.Cn, kb.Cn);
+        ASSERT_EQ(kt.C_D, kb.C_D);
+        ASSERT_EQ(kt.C_Y, kb.C_Y);
+        ASSERT_EQ(kt.C_L, kb.C_L);
+        ASSERT_EQ(kt.C_ell, kb.C_ell);
+        ASSERT_EQ(kt.C_m, kb.C_m);
+        ASSERT_EQ(kt.C_n, kb.C_n);
         const Wrench wt = table_.calc_wrench(fc, Controls{}, kNoState), wb = bm_.calc_wrench(fc, Controls{}, kNoState);
         ASSERT_EQ(wt.F_B, wb.F_B);
         ASSERT_EQ(wt.M_B, wb.M_B);
@@ -197,20 +198,20 @@ TEST_F(TableFromBeardMcLain, WithinTheInterpolationErrorBoundBetweenGridPoints) 
     // Lift: nonlinear in alpha only (the elevator and rate terms are linear): the 1-D error
     // |f - L f| = |f''(xi)| (a - a0)(a1 - a) / 2 for some xi in the cell.
     const double lift_bound = second_derivative_bound(a0, a1, p) * w / 2.0;
-    EXPECT_LE(std::abs(kt.CL - kb.CL), lift_bound + kCoefficientRoundingTol) << a;
-    if (lift_bound > 1e-6) worst_lift_ratio = std::max(worst_lift_ratio, std::abs(kt.CL - kb.CL) / lift_bound);
+    EXPECT_LE(std::abs(kt.C_L - kb.C_L), lift_bound + kCoefficientRoundingTol) << a;
+    if (lift_bound > 1e-6) worst_lift_ratio = std::max(worst_lift_ratio, std::abs(kt.C_L - kb.C_L) / lift_bound);
     // Drag: the polar is quadratic in alpha (C_D'' = 2 k C_L_alpha^2), so the chord lies above it
     // by exactly k C_L_alpha^2 (a - a0)(a1 - a).
-    EXPECT_NEAR(kt.CD - kb.CD, k_induced * p.C_L_alpha * p.C_L_alpha * w, kCoefficientRoundingTol) << a;
+    EXPECT_NEAR(kt.C_D - kb.C_D, k_induced * p.C_L_alpha * p.C_L_alpha * w, kCoefficientRoundingTol) << a;
     // Linear in every variable: reproduced to rounding.
-    EXPECT_NEAR(kt.Cm, kb.Cm, kCoefficientRoundingTol);
-    EXPECT_NEAR(kt.CY, kb.CY, kCoefficientRoundingTol);
-    EXPECT_NEAR(kt.Cl, kb.Cl, kCoefficientRoundingTol);
-    EXPECT_NEAR(kt.Cn, kb.Cn, kCoefficientRoundingTol);
+    EXPECT_NEAR(kt.C_m, kb.C_m, kCoefficientRoundingTol);
+    EXPECT_NEAR(kt.C_Y, kb.C_Y, kCoefficientRoundingTol);
+    EXPECT_NEAR(kt.C_ell, kb.C_ell, kCoefficientRoundingTol);
+    EXPECT_NEAR(kt.C_n, kb.C_n, kCoefficientRoundingTol);
     // The forces carry the same errors through the stability-axes rotation.
     const Wrench wt = table_.calc_wrench(fc, Controls{}, kNoState), wb = bm_.calc_wrench(fc, Controls{}, kNoState);
     const double qS = fc.qbar * geo.area;
-    const double dD = std::abs(kt.CD - kb.CD) + kCoefficientRoundingTol, dL = lift_bound + kCoefficientRoundingTol;
+    const double dD = std::abs(kt.C_D - kb.C_D) + kCoefficientRoundingTol, dL = lift_bound + kCoefficientRoundingTol;
     const double ca = std::abs(std::cos(a)), sa = std::abs(std::sin(a));
     EXPECT_LE(std::abs(wt.F_B.x() - wb.F_B.x()), qS * (dD * ca + dL * sa));
     EXPECT_LE(std::abs(wt.F_B.z() - wb.F_B.z()), qS * (dD * sa + dL * ca));
@@ -226,10 +227,10 @@ TEST_F(TableFromBeardMcLain, ClampedOutsideTheGrid) {
   const FlightCondition edge = make_flight_condition(25.0, 45 * kRadPerDeg, 20 * kRadPerDeg, Vec3::Zero(), 0.0, 0.0, 0.0);
   const FlightCondition out = make_flight_condition(25.0, 70 * kRadPerDeg, 35 * kRadPerDeg, Vec3::Zero(), 0.0, 0.0, 0.0);
   const AeroCoefficients ke = table_.calc_coefficients(edge), ko = table_.calc_coefficients(out);
-  EXPECT_EQ(ko.CL, ke.CL);
-  EXPECT_EQ(ko.CD, ke.CD);
-  EXPECT_EQ(ko.CY, ke.CY);
-  EXPECT_EQ(ko.Cn, ke.Cn);
+  EXPECT_EQ(ko.C_L, ke.C_L);
+  EXPECT_EQ(ko.C_D, ke.C_D);
+  EXPECT_EQ(ko.C_Y, ke.C_Y);
+  EXPECT_EQ(ko.C_n, ke.C_n);
 }
 
 TEST_F(TableFromBeardMcLain, CalcWrenchDoesNotAllocate) {
@@ -267,15 +268,15 @@ AeroTableParams table_1d(AeroVariable v, std::vector<double> x, std::vector<doub
 TEST(TableAero, WindAxesTablesAgreeWithConstantAero) {
   // Constant tables in wind axes are the ConstantAero model (an independent implementation).
   ConstantAeroParams c;
-  c.CD = 0.31, c.CY = -0.12, c.CL = 0.84, c.Cl = 0.02, c.Cm = -0.05, c.Cn = 0.013;
-  c.Clp = -0.4, c.Clr = 0.1, c.Cmq = -8.0, c.Cnp = -0.03, c.Cnr = -0.2;
+  c.C_D = 0.31, c.C_Y = -0.12, c.C_L = 0.84, c.C_ell = 0.02, c.C_m = -0.05, c.C_n = 0.013;
+  c.C_ell_p = -0.4, c.C_ell_r = 0.1, c.C_m_q = -8.0, c.C_n_p = -0.03, c.C_n_r = -0.2;
   c.p_BoP_B = Vec3(0.05, 0.0, -0.02);
   TableAeroParams t;
   t.force_axes = AeroForceAxes::wind;
   const auto flat = [](double v) { return table_1d(AeroVariable::alpha, {-1.0, 1.0}, {v, v}); };
-  t.CD = {flat(c.CD)}, t.CY = {flat(c.CY)}, t.CL = {flat(c.CL)};
-  t.Cl = {flat(c.Cl)}, t.Cm = {flat(c.Cm)}, t.Cn = {flat(c.Cn)};
-  t.Clp = c.Clp, t.Clr = c.Clr, t.Cmq = c.Cmq, t.Cnp = c.Cnp, t.Cnr = c.Cnr;
+  t.C_D = {flat(c.C_D)}, t.C_Y = {flat(c.C_Y)}, t.C_L = {flat(c.C_L)};
+  t.C_ell = {flat(c.C_ell)}, t.C_m = {flat(c.C_m)}, t.C_n = {flat(c.C_n)};
+  t.C_ell_p = c.C_ell_p, t.C_ell_r = c.C_ell_r, t.C_m_q = c.C_m_q, t.C_n_p = c.C_n_p, t.C_n_r = c.C_n_r;
   t.p_BoP_B = c.p_BoP_B;
   const ReferenceGeometry geo{0.55, 2.9, 0.19};
   const TableAero table(t, geo);
@@ -291,7 +292,7 @@ TEST(TableAero, WindAxesTablesAgreeWithConstantAero) {
   }
   // In wind axes the drag opposes the air-relative velocity, also with sideslip.
   TableAeroParams drag_only;
-  drag_only.CD = {flat(0.5)};
+  drag_only.C_D = {flat(0.5)};
   const TableAero drag(drag_only, geo);
   const FlightCondition fc = make_flight_condition(30.0, 0.3, 0.2, Vec3::Zero(), 0.0, 0.0, 0.0);
   const Vec3 v_AB_B(std::cos(0.3) * std::cos(0.2), std::sin(0.2), std::sin(0.3) * std::cos(0.2));
@@ -302,16 +303,16 @@ TEST(TableAero, WindAxesTablesAgreeWithConstantAero) {
 
 TEST(TableAero, MachAndFlapTablesReadTheirInputs) {
   TableAeroParams t;
-  t.CD = {table_1d(AeroVariable::mach, {0.0, 0.5, 0.9}, {0.02, 0.02, 0.06})};
-  t.CL = {table_1d(AeroVariable::flaps, {0.0, 0.6}, {0.0, 0.9}),
-          table_1d(AeroVariable::alpha, {-0.2, 0.3}, {-0.6, 0.9})};
+  t.C_D = {table_1d(AeroVariable::mach, {0.0, 0.5, 0.9}, {0.02, 0.02, 0.06})};
+  t.C_L = {table_1d(AeroVariable::flaps, {0.0, 0.6}, {0.0, 0.9}),
+           table_1d(AeroVariable::alpha, {-0.2, 0.3}, {-0.6, 0.9})};
   const TableAero table(t, ReferenceGeometry{});
   FlightCondition fc = make_flight_condition(20.0, 0.1, 0.0, Vec3::Zero(), 0.0, 0.0, 0.0);
   fc.mach = 0.7;
   fc.deflections.flaps = 0.2;
   const AeroCoefficients k = table.calc_coefficients(fc);
-  EXPECT_NEAR(k.CD, 0.04, 1e-15);
-  EXPECT_NEAR(k.CL, 0.3 + 0.3, 1e-15);  // flaps 1/3 of the way to 0.9; alpha 0.6 of the way from -0.6 to 0.9
+  EXPECT_NEAR(k.C_D, 0.04, 1e-15);
+  EXPECT_NEAR(k.C_L, 0.3 + 0.3, 1e-15);  // flaps 1/3 of the way to 0.9; alpha 0.6 of the way from -0.6 to 0.9
 }
 
 TEST(TableAero, ZeroAirspeedGivesZeroWrench) {
@@ -338,7 +339,7 @@ TEST(TableAero, ValidationMessages) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const auto with = [](const std::function<void(TableAeroParams&)>& change) {
     TableAeroParams p;
-    p.CL = {table_1d(AeroVariable::alpha, {-0.2, 0.3}, {-0.6, 0.9})};
+    p.C_L = {table_1d(AeroVariable::alpha, {-0.2, 0.3}, {-0.6, 0.9})};
     change(p);
     return message_of([&] { p.validate(); });
   };
@@ -347,41 +348,42 @@ TEST(TableAero, ValidationMessages) {
             "vehicle.aerodynamics.force_axes = 4: must be wind or stability");
   // A table's own rules, named by coefficient and index.
   EXPECT_EQ(with([](TableAeroParams& p) {
-              p.CL.push_back(table_1d(AeroVariable::beta, {0.0, 0.1, 0.1}, {0, 0, 0}));
+              p.C_L.push_back(table_1d(AeroVariable::beta, {0.0, 0.1, 0.1}, {0, 0, 0}));
             }),
-            "vehicle.aerodynamics.CL[1].breakpoints[0][2] = 0.1: must be greater than breakpoints[0][1] = 0.1 "
+            "vehicle.aerodynamics.C_L[1].breakpoints[0][2] = 0.1: must be greater than breakpoints[0][1] = 0.1 "
             "(strictly increasing)");
   EXPECT_EQ(with([&](TableAeroParams& p) {
-              p.Cn = {table_1d(AeroVariable::beta, {nan, 0.1}, {0, 0})};
+              p.C_n = {table_1d(AeroVariable::beta, {nan, 0.1}, {0, 0})};
             }),
-            "vehicle.aerodynamics.Cn[0].breakpoints[0][0] = nan: must be finite");
+            "vehicle.aerodynamics.C_n[0].breakpoints[0][0] = nan: must be finite");
   EXPECT_EQ(with([](TableAeroParams& p) {
-              p.Cm = {table_1d(AeroVariable::alpha, {0.0, 0.1}, {0, 0, 0})};
+              p.C_m = {table_1d(AeroVariable::alpha, {0.0, 0.1}, {0, 0, 0})};
             }),
-            "vehicle.aerodynamics.Cm[0].values: 3 values: must be 2 = 2 (one per grid point, last dimension fastest)");
+            "vehicle.aerodynamics.C_m[0].values: 3 values: must be 2 = 2 (one per grid point, last dimension fastest)");
   EXPECT_EQ(with([](TableAeroParams& p) {
               AeroTableParams t = table_1d(AeroVariable::alpha, {0.0, 0.1}, {0, 0});
               t.variables.push_back(AeroVariable::beta);
-              p.CD = {t};
+              p.C_D = {t};
             }),
-            "vehicle.aerodynamics.CD[0].variables: 2 variables for 1 breakpoint lists: must be one per dimension");
+            "vehicle.aerodynamics.C_D[0].variables: 2 variables for 1 breakpoint lists: must be one per dimension");
   EXPECT_EQ(
       with([](TableAeroParams& p) {
-        p.CY = {table_1d(static_cast<AeroVariable>(9), {0.0, 0.1}, {0, 0})};
+        p.C_Y = {table_1d(static_cast<AeroVariable>(9), {0.0, 0.1}, {0, 0})};
       }),
-      "vehicle.aerodynamics.CY[0].variables[0] = 9: must be alpha, beta, mach, elevator, aileron, rudder or flaps");
+      "vehicle.aerodynamics.C_Y[0].variables[0] = 9: must be alpha, beta, mach, elevator, aileron, rudder or flaps");
   EXPECT_EQ(with([](TableAeroParams& p) {
               AeroTableParams t;
               t.variables = {AeroVariable::alpha, AeroVariable::beta, AeroVariable::alpha};
               t.table.breakpoints = {{0, 1}, {0, 1}, {0, 1}};
               t.table.values.assign(8, 0.0);
-              p.Cl = {t};
+              p.C_ell = {t};
             }),
-            "vehicle.aerodynamics.Cl[0].variables[2] = alpha: must not repeat variables[0]");
+            "vehicle.aerodynamics.C_ell[0].variables[2] = alpha: must not repeat variables[0]");
   using P = TableAeroParams;
-  const std::pair<const char*, double P::*> damping[] = {{"CDq", &P::CDq}, {"CYp", &P::CYp}, {"CYr", &P::CYr},
-                                                         {"CLq", &P::CLq}, {"Clp", &P::Clp}, {"Clr", &P::Clr},
-                                                         {"Cmq", &P::Cmq}, {"Cnp", &P::Cnp}, {"Cnr", &P::Cnr}};
+  const std::pair<const char*, double P::*> damping[] = {
+      {"C_D_q", &P::C_D_q}, {"C_Y_p", &P::C_Y_p},     {"C_Y_r", &P::C_Y_r},
+      {"C_L_q", &P::C_L_q}, {"C_ell_p", &P::C_ell_p}, {"C_ell_r", &P::C_ell_r},
+      {"C_m_q", &P::C_m_q}, {"C_n_p", &P::C_n_p},     {"C_n_r", &P::C_n_r}};
   for (const auto& [key, member] : damping) {
     EXPECT_EQ(with([&, m = member](P& p) { p.*m = nan; }),
               std::string("vehicle.aerodynamics.") + key + " = nan: must be finite");
@@ -392,11 +394,11 @@ TEST(TableAero, ValidationMessages) {
             "vehicle.aerodynamics.reference_point_m = (nan, 0, 0): every component must be finite");
   // A custom prefix, and the constructor's checks (tables, geometry).
   TableAeroParams p;
-  p.CD = {table_1d(AeroVariable::mach, {0.0}, {0.02})};
+  p.C_D = {table_1d(AeroVariable::mach, {0.0}, {0.02})};
   EXPECT_EQ(message_of([&] { p.validate("uav.aero"); }),
-            "uav.aero.CD[0].breakpoints[0]: 1 breakpoints: must have at least 2");
+            "uav.aero.C_D[0].breakpoints[0]: 1 breakpoints: must have at least 2");
   EXPECT_EQ(message_of([&] { TableAero(p, ReferenceGeometry{}); }),
-            "vehicle.aerodynamics.CD[0].breakpoints[0]: 1 breakpoints: must have at least 2");
+            "vehicle.aerodynamics.C_D[0].breakpoints[0]: 1 breakpoints: must have at least 2");
   EXPECT_EQ(message_of([&] {
               TableAero(TableAeroParams{}, ReferenceGeometry{-1.0, 1.0, 1.0});
             }),

@@ -502,7 +502,7 @@ const std::string kGood = kBase + kBeardMcLain + kPropulsion + kControls;
 const std::string kTable = R"(aerodynamics:
   model: table
   force_axes: stability
-  CL:
+  C_L:
     - axes:
         - {variable: alpha, breakpoints_deg: [-10, 0, 10]}
       values: [-0.6, 0.2, 1.0]
@@ -510,12 +510,12 @@ const std::string kTable = R"(aerodynamics:
         - {variable: elevator, breakpoints_rad: [-0.5, 0.5]}
         - {variable: mach, breakpoints: [0.0, 0.5]}
       values: [-0.1, -0.2, 0.1, 0.2]
-  Cm:
+  C_m:
     - axes:
         - {variable: alpha, breakpoints_deg: [-10, 10]}
       values: [0.1, -0.1]
-  CLq: 4.0
-  Cmq: -10.0
+  C_L_q: 4.0
+  C_m_q: -10.0
   reference_point_m: [0.05, 0, 0]
 )";
 
@@ -630,27 +630,27 @@ TEST(AirframeFile, TableAerodynamicsLoad) {
   const VehicleConfig v = load_vehicle(files.write("t.yaml", kBase + kTable));
   const auto& a = std::get<TableAeroParams>(v.aero);
   EXPECT_EQ(a.force_axes, AeroForceAxes::stability);
-  ASSERT_EQ(a.CL.size(), 2u);
-  ASSERT_EQ(a.CL[0].variables.size(), 1u);
-  EXPECT_EQ(a.CL[0].variables[0], AeroVariable::alpha);
-  ASSERT_EQ(a.CL[0].table.breakpoints.size(), 1u);
-  const std::vector<double>& bp = a.CL[0].table.breakpoints[0];
+  ASSERT_EQ(a.C_L.size(), 2u);
+  ASSERT_EQ(a.C_L[0].variables.size(), 1u);
+  EXPECT_EQ(a.C_L[0].variables[0], AeroVariable::alpha);
+  ASSERT_EQ(a.C_L[0].table.breakpoints.size(), 1u);
+  const std::vector<double>& bp = a.C_L[0].table.breakpoints[0];
   ASSERT_EQ(bp.size(), 3u);
   EXPECT_NEAR(bp[0], -10.0 * kDeg, 1e-16);  // breakpoints_deg in rad
   EXPECT_EQ(bp[1], 0.0);
   EXPECT_NEAR(bp[2], 10.0 * kDeg, 1e-16);
-  EXPECT_EQ(a.CL[0].table.values, (std::vector<double>{-0.6, 0.2, 1.0}));
-  ASSERT_EQ(a.CL[1].variables.size(), 2u);
-  EXPECT_EQ(a.CL[1].variables[0], AeroVariable::elevator);
-  EXPECT_EQ(a.CL[1].variables[1], AeroVariable::mach);
-  EXPECT_EQ(a.CL[1].table.breakpoints[0], (std::vector<double>{-0.5, 0.5}));  // breakpoints_rad as is
-  EXPECT_EQ(a.CL[1].table.breakpoints[1], (std::vector<double>{0.0, 0.5}));
-  EXPECT_EQ(a.CL[1].table.values, (std::vector<double>{-0.1, -0.2, 0.1, 0.2}));
-  EXPECT_EQ(a.Cm.size(), 1u);
-  EXPECT_TRUE(a.CD.empty());
-  EXPECT_EQ(a.CLq, 4.0);
-  EXPECT_EQ(a.Cmq, -10.0);
-  EXPECT_EQ(a.Clp, 0.0);
+  EXPECT_EQ(a.C_L[0].table.values, (std::vector<double>{-0.6, 0.2, 1.0}));
+  ASSERT_EQ(a.C_L[1].variables.size(), 2u);
+  EXPECT_EQ(a.C_L[1].variables[0], AeroVariable::elevator);
+  EXPECT_EQ(a.C_L[1].variables[1], AeroVariable::mach);
+  EXPECT_EQ(a.C_L[1].table.breakpoints[0], (std::vector<double>{-0.5, 0.5}));  // breakpoints_rad as is
+  EXPECT_EQ(a.C_L[1].table.breakpoints[1], (std::vector<double>{0.0, 0.5}));
+  EXPECT_EQ(a.C_L[1].table.values, (std::vector<double>{-0.1, -0.2, 0.1, 0.2}));
+  EXPECT_EQ(a.C_m.size(), 1u);
+  EXPECT_TRUE(a.C_D.empty());
+  EXPECT_EQ(a.C_L_q, 4.0);
+  EXPECT_EQ(a.C_m_q, -10.0);
+  EXPECT_EQ(a.C_ell_p, 0.0);
   EXPECT_EQ(a.p_BoP_B, Vec3(0.05, 0.0, 0.0));
   EXPECT_NO_THROW((void)build_model(flat_scenario(v)));
 }
@@ -744,9 +744,10 @@ TEST(AirframeErrors, AerodynamicsModelAndKeys) {
              "aerodynamics.model = vlm: must be one of constant, beard_mclain, table");
   expect_bad("  C_L_alpha: 5.0", "  C_L_alfa: 5.0", "C_L_alfa",
              "unknown key 'C_L_alfa' in aerodynamics (did you mean 'C_L_alpha'?)");
-  expect_bad("  C_L_0: 0.2\n", "  C_L_0: 0.2\n  CD: 0.1\n", "CD: 0.1",
-             "aerodynamics.CD: applies only to models constant and table");
-  expect_bad("  C_L_0: 0.2\n", "  C_L_0: 0.2\n  CDq: 0.1\n", "CDq", "aerodynamics.CDq: applies only to model table");
+  expect_bad("  C_L_0: 0.2\n", "  C_L_0: 0.2\n  C_D: 0.1\n", "C_D: 0.1",
+             "aerodynamics.C_D: applies only to models constant and table");
+  expect_bad("  C_L_0: 0.2\n", "  C_L_0: 0.2\n  force_axes: wind\n", "force_axes",
+             "aerodynamics.force_axes: applies only to model table");
   expect_bad("  C_L_0: 0.2\n", "  C_L_0: \"0.2\"\n", "C_L_0",
              "aerodynamics.C_L_0 = 0.2: expected a number, got the quoted string \"0.2\"");
   expect_bad("  C_L_0: 0.2\n", "  C_L_0: [0.2]\n", "C_L_0",
@@ -755,9 +756,10 @@ TEST(AirframeErrors, AerodynamicsModelAndKeys) {
              "aerodynamics:", "missing required key 'aerodynamics.model'");
   expect_error(kBase, "name:", "missing required key 'aerodynamics'");
   // The constant model refuses the other models' keys.
-  const std::string constant = kBase + "aerodynamics:\n  model: constant\n  CD: 0.1\n";
+  const std::string constant = kBase + "aerodynamics:\n  model: constant\n  C_D: 0.1\n";
   expect_error(constant + "  C_L_0: 0.2\n", "C_L_0", "aerodynamics.C_L_0: applies only to model beard_mclain");
   expect_error(constant + "  force_axes: wind\n", "force_axes", "aerodynamics.force_axes: applies only to model table");
+  expect_error(constant + "  C_L_q: 4\n", "C_L_q", "aerodynamics.C_L_q: applies only to models table and beard_mclain");
 }
 
 TEST(AirframeErrors, BeardMcLainRules) {
@@ -794,55 +796,134 @@ TEST(AirframeErrors, TableRules) {
                             const std::string& rest) { expect_error(with(kBase + kTable, from, to), at, rest); };
   bad_table("force_axes: stability", "force_axes: body", "force_axes",
             "aerodynamics.force_axes = body: must be one of wind, stability");
-  bad_table("  CLq: 4.0\n", "  CLq: 4.0\n  C_m_q: -3\n", "C_m_q",
-            "aerodynamics.C_m_q: applies only to model beard_mclain");
-  bad_table("  CL:\n    - axes:", "  CL:\n    - axis:", "axis:",
-            "unknown key 'axis' in aerodynamics.CL[0] (did you mean 'axes'?)");
-  bad_table("  Cm:\n    - axes:\n        - {variable: alpha, breakpoints_deg: [-10, 10]}\n", "  Cm:\n    - axes: []\n",
-            "axes: []", "aerodynamics.Cm[0].axes: 0 axes: a table has 1 to 4");
-  bad_table("  Cm:\n    - axes:\n        - {variable: alpha, breakpoints_deg: [-10, 10]}\n",
-            "  Cm:\n    - axes:\n        - {variable: alpha, breakpoints_deg: [-10, 10]}\n"
+  bad_table("  C_L_q: 4.0\n", "  C_L_q: 4.0\n  C_m_alpha: -3\n", "C_m_alpha",
+            "aerodynamics.C_m_alpha: applies only to model beard_mclain");
+  bad_table("  C_L:\n    - axes:", "  C_L:\n    - axis:", "axis:",
+            "unknown key 'axis' in aerodynamics.C_L[0] (did you mean 'axes'?)");
+  bad_table("  C_m:\n    - axes:\n        - {variable: alpha, breakpoints_deg: [-10, 10]}\n",
+            "  C_m:\n    - axes: []\n", "axes: []", "aerodynamics.C_m[0].axes: 0 axes: a table has 1 to 4");
+  bad_table("  C_m:\n    - axes:\n        - {variable: alpha, breakpoints_deg: [-10, 10]}\n",
+            "  C_m:\n    - axes:\n        - {variable: alpha, breakpoints_deg: [-10, 10]}\n"
             "        - {variable: beta, breakpoints_deg: [-10, 10]}\n"
             "        - {variable: mach, breakpoints: [0, 1]}\n"
             "        - {variable: elevator, breakpoints_deg: [-10, 10]}\n"
             "        - {variable: aileron, breakpoints_deg: [-10, 10]}\n",
             "    - axes:\n        - {variable: alpha, breakpoints_deg: [-10, 10]}\n        - {variable: beta",
-            "aerodynamics.Cm[0].axes: 5 axes: a table has 1 to 4");
-  bad_table("  CLq: 4.0\n", "  CLq: 4.0\n  CY: 0.5\n", "CY: 0.5", "aerodynamics.CY: expected a list, got '0.5'");
+            "aerodynamics.C_m[0].axes: 5 axes: a table has 1 to 4");
+  bad_table("  C_L_q: 4.0\n", "  C_L_q: 4.0\n  C_Y: 0.5\n", "C_Y: 0.5", "aerodynamics.C_Y: expected a list, got '0.5'");
   bad_table("variable: alpha, breakpoints_deg: [-10, 0, 10]", "variable: alfa, breakpoints_deg: [-10, 0, 10]", "alfa",
-            "aerodynamics.CL[0].axes[0].variable = alfa: must be one of alpha, beta, mach, elevator, aileron, rudder, "
+            "aerodynamics.C_L[0].axes[0].variable = alfa: must be one of alpha, beta, mach, elevator, aileron, rudder, "
             "flaps");
   bad_table("{variable: mach, breakpoints: [0.0, 0.5]}", "{variable: elevator, breakpoints_rad: [0.0, 0.5]}",
             "variable: elevator, breakpoints_rad: [0.0",
-            "aerodynamics.CL[1].axes[1].variable = elevator: the table already has an axis over elevator (axes[0])");
+            "aerodynamics.C_L[1].axes[1].variable = elevator: the table already has an axis over elevator (axes[0])");
   bad_table("{variable: alpha, breakpoints_deg: [-10, 10]}", "{variable: alpha, breakpoints: [-10, 10]}",
             "breakpoints: [-10, 10]",
-            "aerodynamics.Cm[0].axes[0].breakpoints: alpha is an angle: give breakpoints_deg or breakpoints_rad");
+            "aerodynamics.C_m[0].axes[0].breakpoints: alpha is an angle: give breakpoints_deg or breakpoints_rad");
   bad_table("{variable: mach, breakpoints: [0.0, 0.5]}", "{variable: mach, breakpoints_deg: [0.0, 0.5]}",
-            "variable: mach", "aerodynamics.CL[1].axes[1].breakpoints_deg: mach has no unit: give breakpoints");
+            "variable: mach", "aerodynamics.C_L[1].axes[1].breakpoints_deg: mach has no unit: give breakpoints");
   bad_table("{variable: mach, breakpoints: [0.0, 0.5]}", "{variable: mach}", "variable: mach",
-            "missing required key 'aerodynamics.CL[1].axes[1].breakpoints'");
+            "missing required key 'aerodynamics.C_L[1].axes[1].breakpoints'");
   bad_table("{variable: alpha, breakpoints_deg: [-10, 10]}",
             "{variable: alpha, breakpoints_deg: [-10, 10], breakpoints_rad: [-0.2, 0.2]}", "breakpoints_rad: [-0.2",
-            "aerodynamics.Cm[0].axes[0].breakpoints_rad: give the breakpoints once, as breakpoints_deg or as "
+            "aerodynamics.C_m[0].axes[0].breakpoints_rad: give the breakpoints once, as breakpoints_deg or as "
             "breakpoints_rad");
   bad_table("{variable: alpha, breakpoints_deg: [-10, 10]}", "{variable: alpha}", "{variable: alpha}",
-            "aerodynamics.Cm[0].axes[0]: missing the breakpoints of alpha: breakpoints_deg or breakpoints_rad");
+            "aerodynamics.C_m[0].axes[0]: missing the breakpoints of alpha: breakpoints_deg or breakpoints_rad");
   bad_table("breakpoints_deg: [-10, 10]}\n      values: [0.1, -0.1]", "breakpoints_deg: [10]}\n      values: [0.1]",
             "breakpoints_deg: [10]",
-            "aerodynamics.Cm[0].axes[0].breakpoints_deg: 1 breakpoint: a table needs at least 2 per axis");
+            "aerodynamics.C_m[0].axes[0].breakpoints_deg: 1 breakpoint: a table needs at least 2 per axis");
   bad_table("breakpoints_deg: [-10, 0, 10]", "breakpoints_deg: [-10, 0, 0]", "[-10, 0, 0]",
-            "aerodynamics.CL[0].axes[0].breakpoints_deg[2] = 0: must be greater than the breakpoint before it (0)");
+            "aerodynamics.C_L[0].axes[0].breakpoints_deg[2] = 0: must be greater than the breakpoint before it (0)");
   bad_table("values: [0.1, -0.1]", "values: [0.1, -0.1, 0.3]", "values: [0.1, -0.1, 0.3]",
-            "aerodynamics.Cm[0].values: 3 values for a 2-point grid: must be 2 (one per grid point, last axis "
+            "aerodynamics.C_m[0].values: 3 values for a 2-point grid: must be 2 (one per grid point, last axis "
             "fastest)");
   bad_table("values: [-0.1, -0.2, 0.1, 0.2]", "values: [-0.1, -0.2, 0.1]", "values: [-0.1, -0.2, 0.1]",
-            "aerodynamics.CL[1].values: 3 values for a 2 x 2 grid: must be 4 (one per grid point, last axis fastest)");
+            "aerodynamics.C_L[1].values: 3 values for a 2 x 2 grid: must be 4 (one per grid point, last axis fastest)");
   bad_table("values: [0.1, -0.1]", "values: [0.1, x]", "values: [0.1, x]",
-            "aerodynamics.Cm[0].values[1] = x: expected a number");
+            "aerodynamics.C_m[0].values[1] = x: expected a number");
   // TableAeroParams::validate, re-located.
-  bad_table("  CLq: 4.0\n", "  CLq: 4.0\n  damping_min_airspeed_mps: -1\n", "damping_min_airspeed_mps",
+  bad_table("  C_L_q: 4.0\n", "  C_L_q: 4.0\n  damping_min_airspeed_mps: -1\n", "damping_min_airspeed_mps",
             "aerodynamics.damping_min_airspeed_mps = -1: must be finite and > 0");
+}
+
+// The coefficient keys of the constant and table models before they took the Beard & McLain names
+// (issue #12), each with the key that replaced it: written out here, apart from the loader's map.
+constexpr std::pair<const char*, const char*> kOldAndNewAeroKeys[] = {
+    {"CD", "C_D"},      {"CY", "C_Y"},      {"CL", "C_L"},    {"Cl", "C_ell"},  {"Cm", "C_m"},
+    {"Cn", "C_n"},      {"CDq", "C_D_q"},   {"CYp", "C_Y_p"}, {"CYr", "C_Y_r"}, {"CLq", "C_L_q"},
+    {"Clp", "C_ell_p"}, {"Clr", "C_ell_r"}, {"Cmq", "C_m_q"}, {"Cnp", "C_n_p"}, {"Cnr", "C_n_r"}};
+
+TEST(AirframeErrors, OldAeroKeysAreRefusedWithTheirNewName) {
+  const std::string constant = kBase + "aerodynamics:\n  model: constant\n  C_D: 0.1\n";
+  for (const auto& [old_key, new_key] : kOldAndNewAeroKeys) {
+    SCOPED_TRACE(old_key);
+    const std::string line = std::string("  ") + old_key + ": 0.1\n";
+    const std::string at = std::string("  ") + old_key + ": 0.1";
+    const std::string rest = std::string("aerodynamics.") + old_key + ": renamed (did you mean '" + new_key + "'?)";
+    expect_error(constant + line, at, rest);
+    expect_error(with(kGood, "  C_L_0: 0.2\n", "  C_L_0: 0.2\n" + line), at, rest);           // beard_mclain
+    expect_error(with(kBase + kTable, "  C_L_q: 4.0\n", "  C_L_q: 4.0\n" + line), at, rest);  // table
+  }
+  // A table given under its old name is refused at its key, before its contents are read.
+  expect_error(with(kBase + kTable, "  C_m:\n", "  Cm:\n"), "  Cm:", "aerodynamics.Cm: renamed (did you mean 'C_m'?)");
+  // A misspelling of an old name is pointed to the new name.
+  expect_error(constant + "  Clpp: -1\n", "Clpp", "unknown key 'Clpp' in aerodynamics (did you mean 'C_ell_p'?)");
+}
+
+TEST(AirframeFile, RenamedAeroKeysLoadTheirValues) {
+  const TempDir files;
+  // Constant model: every coefficient key with a value of its own.
+  const VehicleConfig c = load_vehicle(files.write(
+      "c.yaml", kBase + "aerodynamics:\n  model: constant\n  C_D: 0.11\n  C_Y: -0.12\n  C_L: 0.13\n  C_ell: 0.014\n"
+                        "  C_m: -0.015\n  C_n: 0.016\n  C_ell_p: -0.41\n  C_ell_r: 0.12\n  C_m_q: -8.5\n"
+                        "  C_n_p: -0.031\n  C_n_r: -0.21\n"));
+  const auto& ca = std::get<ConstantAeroParams>(c.aero);
+  EXPECT_EQ(ca.C_D, 0.11);
+  EXPECT_EQ(ca.C_Y, -0.12);
+  EXPECT_EQ(ca.C_L, 0.13);
+  EXPECT_EQ(ca.C_ell, 0.014);
+  EXPECT_EQ(ca.C_m, -0.015);
+  EXPECT_EQ(ca.C_n, 0.016);
+  EXPECT_EQ(ca.C_ell_p, -0.41);
+  EXPECT_EQ(ca.C_ell_r, 0.12);
+  EXPECT_EQ(ca.C_m_q, -8.5);
+  EXPECT_EQ(ca.C_n_p, -0.031);
+  EXPECT_EQ(ca.C_n_r, -0.21);
+  // Table model: one table per coefficient key (values that tell them apart) and every damping key.
+  std::string table = kBase + "aerodynamics:\n  model: table\n";
+  const char* const table_keys[] = {"C_D", "C_Y", "C_L", "C_ell", "C_m", "C_n"};
+  for (int i = 0; i < 6; ++i) {
+    table += std::string("  ") + table_keys[i] + ":\n    - axes: [{variable: mach, breakpoints: [0, 1]}]\n" +
+             "      values: [" + std::to_string(i + 1) + ", " + std::to_string(10 * (i + 1)) + "]\n";
+  }
+  table +=
+      "  C_D_q: 0.5\n  C_Y_p: -0.6\n  C_Y_r: 0.7\n  C_L_q: 4.5\n  C_ell_p: -0.45\n  C_ell_r: 0.15\n"
+      "  C_m_q: -9.5\n  C_n_p: -0.035\n  C_n_r: -0.25\n";
+  const VehicleConfig t = load_vehicle(files.write("t.yaml", table));
+  const auto& ta = std::get<TableAeroParams>(t.aero);
+  const std::vector<AeroTableParams>* const lists[] = {&ta.C_D, &ta.C_Y, &ta.C_L, &ta.C_ell, &ta.C_m, &ta.C_n};
+  for (int i = 0; i < 6; ++i) {
+    SCOPED_TRACE(table_keys[i]);
+    ASSERT_EQ(lists[i]->size(), 1u);
+    EXPECT_EQ((*lists[i])[0].table.values, (std::vector<double>{i + 1.0, 10.0 * (i + 1)}));
+  }
+  EXPECT_EQ(ta.C_D_q, 0.5);
+  EXPECT_EQ(ta.C_Y_p, -0.6);
+  EXPECT_EQ(ta.C_Y_r, 0.7);
+  EXPECT_EQ(ta.C_L_q, 4.5);
+  EXPECT_EQ(ta.C_ell_p, -0.45);
+  EXPECT_EQ(ta.C_ell_r, 0.15);
+  EXPECT_EQ(ta.C_m_q, -9.5);
+  EXPECT_EQ(ta.C_n_p, -0.035);
+  EXPECT_EQ(ta.C_n_r, -0.25);
+  // Beard-McLain: the damping keys it shares with the table model.
+  const VehicleConfig b = load_vehicle(files.write(
+      "b.yaml", with(kGood, "  C_L_0: 0.2\n", "  C_L_0: 0.2\n  C_D_q: 0.5\n  C_Y_p: -0.6\n  C_ell_r: 0.15\n")));
+  const auto& ba = std::get<BeardMcLainAeroParams>(b.aero);
+  EXPECT_EQ(ba.C_D_q, 0.5);
+  EXPECT_EQ(ba.C_Y_p, -0.6);
+  EXPECT_EQ(ba.C_ell_r, 0.15);
 }
 
 TEST(AirframeErrors, PropulsionStructure) {

@@ -99,7 +99,7 @@ TEST(FuzzHostile, TableGridWhoseSizeWrapsAround) {
   bp += "]";
   const std::string text =
       "name: wrap\nmass_kg: 1\ninertia_kgm2: {Ixx: 1, Iyy: 1, Izz: 1}\n"
-      "reference: {area_m2: 1, span_m: 1, chord_m: 1}\naerodynamics:\n  model: table\n  CL:\n"
+      "reference: {area_m2: 1, span_m: 1, chord_m: 1}\naerodynamics:\n  model: table\n  C_L:\n"
       "    - axes:\n        - {variable: alpha, breakpoints_deg: &b " +
       bp +
       "}\n        - {variable: beta, breakpoints_deg: *b}\n        - {variable: elevator, breakpoints_deg: *b}\n"

@@ -96,9 +96,9 @@ TEST(NescScenarios, SphereVehicleFileMatchesTheDaveMlModel) {
   EXPECT_EQ(I(1, 2), 0.0);
   expect_rel_near(v.reference.area, 0.1963495 * kFt * kFt, "S 0.1963495 ft^2");
   expect_rel_near(v.reference.span, 0.5 * kFt, "diameter 0.5 ft");
-  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).CD, 0.1);
-  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).CL, 0.0);
-  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).Clp, 0.0);
+  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).C_D, 0.1);
+  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).C_L, 0.0);
+  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).C_ell_p, 0.0);
   expect_rel_near(std::get<ConstantAeroParams>(v.aero).damping_min_airspeed, 0.5 * kFt, "0.5 ft/s");
   EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).p_BoP_B, Vec3::Zero());
 }
@@ -112,12 +112,12 @@ TEST(NescScenarios, BrickVehicleFileMatchesTheDaveMlModel) {
   expect_rel_near(v.reference.area, 0.22222 * kFt * kFt, "S");
   expect_rel_near(v.reference.span, 0.33333 * kFt, "b");
   expect_rel_near(v.reference.chord, 0.66667 * kFt, "cbar");
-  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).CD, 0.01);
-  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).Clp, -1.0);
-  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).Cmq, -1.0);
-  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).Cnr, -1.0);
-  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).Clr, 0.0);
-  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).Cnp, 0.0);
+  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).C_D, 0.01);
+  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).C_ell_p, -1.0);
+  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).C_m_q, -1.0);
+  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).C_n_r, -1.0);
+  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).C_ell_r, 0.0);
+  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).C_n_p, 0.0);
 }
 
 // The inline vehicles of cases 1-3 are the vehicle files with the cases' overrides only.
@@ -136,7 +136,7 @@ TEST(NescScenarios, Case01IsTheDraglessSphereDroppedFrom30000Ft) {
   EXPECT_EQ(s.initial.geodetic.h, 9144.0);  // 30000 ft x 0.3048 m/ft, exact
   EXPECT_EQ(s.initial.geodetic.h, 30000 * kFt);
   EXPECT_EQ(s.vehicle.file, s.file);         // inline vehicle
-  EXPECT_EQ(std::get<ConstantAeroParams>(s.vehicle.aero).CD, 0.0);         // CD_override
+  EXPECT_EQ(std::get<ConstantAeroParams>(s.vehicle.aero).C_D, 0.0);  // CD_override
   expect_same_body(s.vehicle, load_vehicle(nesc("vehicles/sphere.yaml")));
   // WGS-84, rotating, J2 gravitation with the NESC J2.
   EXPECT_EQ(s.earth.ellipsoid.a, kWgs84.a);
@@ -169,19 +169,19 @@ TEST(NescScenarios, Cases02And03AreTheDraglessBrickWithoutAndWithDamping) {
   const Scenario s3 = load_scenario(nesc("atmos_03_tumbling_brick_damping.yaml"));
   for (const Scenario* s : {&s2, &s3}) {
     expect_same_body(s->vehicle, brick);
-    EXPECT_EQ(std::get<ConstantAeroParams>(s->vehicle.aero).CD, 0.0);
+    EXPECT_EQ(std::get<ConstantAeroParams>(s->vehicle.aero).C_D, 0.0);
     // 10, 20, 30 deg/s relative to inertial space.
     EXPECT_NEAR(s->initial.w_B.x() * kDegPerRadTest, 10.0, 1e-13);
     EXPECT_NEAR(s->initial.w_B.y() * kDegPerRadTest, 20.0, 1e-13);
     EXPECT_NEAR(s->initial.w_B.z() * kDegPerRadTest, 30.0, 1e-13);
     EXPECT_EQ(s->initial.rates_frame, InitialCondition::RatesFrame::inertial);
   }
-  EXPECT_EQ(std::get<ConstantAeroParams>(s2.vehicle.aero).Clp, 0.0);
-  EXPECT_EQ(std::get<ConstantAeroParams>(s2.vehicle.aero).Cmq, 0.0);
-  EXPECT_EQ(std::get<ConstantAeroParams>(s2.vehicle.aero).Cnr, 0.0);
-  EXPECT_EQ(std::get<ConstantAeroParams>(s3.vehicle.aero).Clp, std::get<ConstantAeroParams>(brick.aero).Clp);
-  EXPECT_EQ(std::get<ConstantAeroParams>(s3.vehicle.aero).Cmq, std::get<ConstantAeroParams>(brick.aero).Cmq);
-  EXPECT_EQ(std::get<ConstantAeroParams>(s3.vehicle.aero).Cnr, std::get<ConstantAeroParams>(brick.aero).Cnr);
+  EXPECT_EQ(std::get<ConstantAeroParams>(s2.vehicle.aero).C_ell_p, 0.0);
+  EXPECT_EQ(std::get<ConstantAeroParams>(s2.vehicle.aero).C_m_q, 0.0);
+  EXPECT_EQ(std::get<ConstantAeroParams>(s2.vehicle.aero).C_n_r, 0.0);
+  EXPECT_EQ(std::get<ConstantAeroParams>(s3.vehicle.aero).C_ell_p, std::get<ConstantAeroParams>(brick.aero).C_ell_p);
+  EXPECT_EQ(std::get<ConstantAeroParams>(s3.vehicle.aero).C_m_q, std::get<ConstantAeroParams>(brick.aero).C_m_q);
+  EXPECT_EQ(std::get<ConstantAeroParams>(s3.vehicle.aero).C_n_r, std::get<ConstantAeroParams>(brick.aero).C_n_r);
 }
 
 TEST(NescScenarios, Cases04And05AreTheRoundEarthWithPointMassGravity) {
@@ -194,7 +194,7 @@ TEST(NescScenarios, Cases04And05AreTheRoundEarthWithPointMassGravity) {
     const auto& g = std::get<GravitationParams>(s->gravity);
     EXPECT_EQ(g.kind, GravitationKind::point_mass);
     EXPECT_EQ(g.GM, kWgs84.GM);
-    EXPECT_EQ(std::get<ConstantAeroParams>(s->vehicle.aero).CD, 0.1);
+    EXPECT_EQ(std::get<ConstantAeroParams>(s->vehicle.aero).C_D, 0.1);
     EXPECT_EQ(s->vehicle.file, nesc("vehicles/sphere.yaml"));
   }
   EXPECT_EQ(s4.earth.rotation_rate(), 0.0);
@@ -255,7 +255,7 @@ const std::string kGood = R"(vehicle:
   mass_kg: 2.0
   inertia_kgm2: {Ixx: 0.1, Iyy: 0.2, Izz: 0.25}
   reference: {area_m2: 0.5, span_m: 2.0, chord_m: 0.25}
-  aerodynamics: {model: constant, CD: 0.05}
+  aerodynamics: {model: constant, C_D: 0.05}
 earth:
   model: flat
 gravity:
@@ -341,8 +341,8 @@ TEST(ScenarioFile, TheSmallScenarioLoadsWithItsValuesAndDefaults) {
   EXPECT_EQ(s.vehicle.file, path);
   EXPECT_EQ(s.vehicle.mass.mass, 2.0);
   EXPECT_EQ(s.vehicle.mass.I_Bo_B, make_inertia(0.1, 0.2, 0.25));
-  EXPECT_EQ(std::get<ConstantAeroParams>(s.vehicle.aero).CD, 0.05);
-  EXPECT_EQ(std::get<ConstantAeroParams>(s.vehicle.aero).Cm, 0.0);                          // default
+  EXPECT_EQ(std::get<ConstantAeroParams>(s.vehicle.aero).C_D, 0.05);
+  EXPECT_EQ(std::get<ConstantAeroParams>(s.vehicle.aero).C_m, 0.0);                         // default
   EXPECT_EQ(std::get<ConstantAeroParams>(s.vehicle.aero).damping_min_airspeed, 0.1524);     // default
   EXPECT_EQ(s.earth.kind, EarthKind::flat);
   EXPECT_EQ(s.earth.origin.lat, 0.0);  // NED initial position: the origin defaults to 0, 0, 0
@@ -509,8 +509,14 @@ TEST(ScenarioErrors, MisspeltKeyIsNotIgnored) {
              "unknown key 'duraton_s' in simulation (did you mean 'duration_s'?)");
   expect_bad("simulation:\n", "simulaton:\n", "simulaton:",
              "unknown key 'simulaton' at the top level (did you mean 'simulation'?)");
-  expect_bad("{model: constant, CD: 0.05}", "{model: constant, cd: 0.05}", "cd: 0.05",
-             "unknown key 'cd' in vehicle.aerodynamics (did you mean 'CD'?)");
+  expect_bad("{model: constant, C_D: 0.05}", "{model: constant, c_d: 0.05}", "c_d: 0.05",
+             "unknown key 'c_d' in vehicle.aerodynamics (did you mean 'C_D'?)");
+  // Close to the old name CD: pointed to its new name.
+  expect_bad("{model: constant, C_D: 0.05}", "{model: constant, cd: 0.05}", "cd: 0.05",
+             "unknown key 'cd' in vehicle.aerodynamics (did you mean 'C_D'?)");
+  // The old name itself (renamed keys: tests/unit/io/test_airframes.cpp).
+  expect_bad("{model: constant, C_D: 0.05}", "{model: constant, CD: 0.05}", "CD: 0.05",
+             "vehicle.aerodynamics.CD: renamed (did you mean 'C_D'?)");
 }
 
 TEST(ScenarioErrors, UnknownKeyWithNothingCloseListsTheAllowedKeys) {
@@ -548,7 +554,7 @@ TEST(ScenarioErrors, ScalarWhereAMappingIsExpected) {
 TEST(ScenarioErrors, ListOfTheWrongLength) {
   expect_bad("  step_s: 0.01\n", "  step_s: 0.01\nwind:\n  steady_ned_mps: [0, 6.096]\n", "steady_ned_mps",
              "wind.steady_ned_mps: expected a list of 3 numbers [north, east, down], got a list of 2 items");
-  expect_bad("{model: constant, CD: 0.05}", "{model: constant, CD: 0.05, reference_point_m: 0}", "reference_point_m",
+  expect_bad("{model: constant, C_D: 0.05}", "{model: constant, C_D: 0.05, reference_point_m: 0}", "reference_point_m",
              "vehicle.aerodynamics.reference_point_m: expected a list of 3 numbers [x, y, z in B], got '0'");
 }
 
@@ -582,7 +588,7 @@ TEST(ScenarioErrors, BadEnumValueListsTheAllowedOnes) {
              "earth.model = round: must be one of flat, wgs84, sphere");
   expect_bad("model: constant\n  g_mps2", "model: j3\n  g_mps2", "model: j3",
              "gravity.model = j3: must be one of constant, normal, point_mass, j2");
-  expect_bad("{model: constant, CD: 0.05}", "{model: tables, CD: 0.05}", "tables",
+  expect_bad("{model: constant, C_D: 0.05}", "{model: tables, C_D: 0.05}", "tables",
              "vehicle.aerodynamics.model = tables: must be one of constant, beard_mclain, table");
 }
 
@@ -595,7 +601,7 @@ TEST(ScenarioErrors, PhysicalRulesOfTheStructsAreLocated) {
   // ReferenceGeometry::validate.
   expect_bad("area_m2: 0.5", "area_m2: -0.5", "area_m2", "vehicle.reference.area_m2 = -0.5: must be finite and > 0");
   // ConstantAeroParams::validate.
-  expect_bad("{model: constant, CD: 0.05}", "{model: constant, CD: 0.05, damping_min_airspeed_mps: 0}", "CD: 0.05",
+  expect_bad("{model: constant, C_D: 0.05}", "{model: constant, C_D: 0.05, damping_min_airspeed_mps: 0}", "C_D: 0.05",
              "vehicle.aerodynamics.damping_min_airspeed_mps = 0: must be finite and > 0");
   // FlatGravityParams::validate.
   expect_bad("g_mps2: 9.81", "g_mps2: -9.81", "g_mps2", "gravity.g_mps2 = -9.81: must be finite and > 0");
@@ -719,12 +725,12 @@ TEST(ScenarioErrors, ErrorInAVehicleFileNamesThatFile) {
 mass_kg: 1
 inertia_kgm2: {Ixx: 1, Iyy: 1, Izz: 1}
 reference: {area_m2: 1, span_m: 1, chord_m: 1}
-aerodynamics: {model: constant, CD: 0.1, Cmq: -1, Cmqq: 0}
+aerodynamics: {model: constant, C_D: 0.1, C_m_q: -1, Cmqq: 0}
 )";
   const std::string vehicle_path = files.write("ball.yaml", vehicle);
   const std::string text = with(kGood, kGood.substr(0, kGood.find("earth:")), "vehicle: ball.yaml\n");
   const std::string message = scenario_error(files, text);
-  expect_message(message, vehicle_path, 5, "unknown key 'Cmqq' in aerodynamics (did you mean 'Cmq'?)");
+  expect_message(message, vehicle_path, 5, "unknown key 'Cmqq' in aerodynamics (did you mean 'C_m_q'?)");
   // load_vehicle directly, and a vehicle rule (the top level of a vehicle file has no prefix).
   const std::string bad_mass = files.write("heavy.yaml", with(vehicle, "mass_kg: 1", "mass_kg: -3"));
   try {

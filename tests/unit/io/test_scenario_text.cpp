@@ -46,7 +46,7 @@ const std::string kGood = R"(vehicle:
   mass_kg: 2.0
   inertia_kgm2: {Ixx: 0.1, Iyy: 0.2, Izz: 0.25}
   reference: {area_m2: 0.5, span_m: 2.0, chord_m: 0.25}
-  aerodynamics: {model: constant, CD: 0.05}
+  aerodynamics: {model: constant, C_D: 0.05}
 earth:
   model: flat
 gravity:
@@ -79,7 +79,7 @@ TEST(ScenarioFromText, EachNescExampleEqualsTheFileItCameFrom) {
     EXPECT_EQ(b.vehicle.file, a.vehicle.file);
     EXPECT_EQ(b.vehicle.mass.mass, a.vehicle.mass.mass);
     EXPECT_EQ(b.vehicle.mass.I_Bo_B, a.vehicle.mass.I_Bo_B);
-    EXPECT_EQ(std::get<ConstantAeroParams>(b.vehicle.aero).CD, std::get<ConstantAeroParams>(a.vehicle.aero).CD);
+    EXPECT_EQ(std::get<ConstantAeroParams>(b.vehicle.aero).C_D, std::get<ConstantAeroParams>(a.vehicle.aero).C_D);
     EXPECT_EQ(b.earth.origin.lat, a.earth.origin.lat);
     EXPECT_EQ(b.earth.origin.h, a.earth.origin.h);
     EXPECT_EQ(b.gravity.index(), a.gravity.index());

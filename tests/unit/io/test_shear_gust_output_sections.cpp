@@ -22,7 +22,7 @@ std::string scenario(const std::string& extra) {
   mass_kg: 2.0
   inertia_kgm2: {Ixx: 0.1, Iyy: 0.2, Izz: 0.25}
   reference: {area_m2: 0.5, span_m: 2.0, chord_m: 0.25}
-  aerodynamics: {model: constant, CD: 0.05}
+  aerodynamics: {model: constant, C_D: 0.05}
 earth:
   model: flat
 gravity:
@@ -222,7 +222,7 @@ TEST(OutputSection, Errors) {
 TEST(OutputSection, PropulsionUnitsCannotTakeTheNamesOfTheOtherComponents) {
   for (const std::string reserved : {"aero", "gravity"}) {
     std::string text = scenario("");
-    const std::string aero = "  aerodynamics: {model: constant, CD: 0.05}\n";
+    const std::string aero = "  aerodynamics: {model: constant, C_D: 0.05}\n";
     text.replace(text.find(aero), aero.size(),
                  aero + "  propulsion:\n    - {name: " + reserved +
                      ", model: simple, S_prop_m2: 0.2, C_prop: 1, k_motor_mps: 80}\n");

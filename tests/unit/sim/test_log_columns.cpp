@@ -34,11 +34,11 @@ Model log_model() {
   env.gravity = FlatGravityModel(g);
   std::vector<std::unique_ptr<ForceComponent>> comps;
   ConstantAeroParams aero;
-  aero.CD = 0.05;
-  aero.CL = 0.4;
-  aero.CY = 0.02;
-  aero.Cm = -0.01;
-  aero.Cl = 0.003;
+  aero.C_D = 0.05;
+  aero.C_L = 0.4;
+  aero.C_Y = 0.02;
+  aero.C_m = -0.01;
+  aero.C_ell = 0.003;
   aero.p_BoP_B = Vec3(0.05, 0.0, 0.02);
   comps.push_back(std::make_unique<ConstantAero>(aero, ReferenceGeometry{0.55, 2.9, 0.19}));
   SimplePropellerParams front;  // the 2012 book's Aerosonde, with a torque model

@@ -22,7 +22,7 @@ Model turbulent_model() {
   tp.severity = TurbulenceSeverity::moderate;
   env.turbulence = TurbulenceModel(tp);
   ConstantAeroParams aero;
-  aero.CD = 0.05;
+  aero.C_D = 0.05;
   std::vector<std::unique_ptr<ForceComponent>> comps;
   comps.push_back(std::make_unique<ConstantAero>(aero, ReferenceGeometry{0.5, 2.0, 0.25}));
   return Model(RigidBody(MassProperties{}), env, std::move(comps));
