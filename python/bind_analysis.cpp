@@ -21,11 +21,14 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "record_dict.hpp"
+#include "uavdyn/analysis/records.hpp"
 #include "uavdyn/analysis/linearize.hpp"
 #include "uavdyn/analysis/modes.hpp"
 #include "uavdyn/analysis/transfer_functions.hpp"
 #include "uavdyn/analysis/trim.hpp"
 #include "uavdyn/core/error.hpp"
+#include "uavdyn/core/renamed_name.hpp"
 #include "uavdyn/core/validate.hpp"
 #include "uavdyn/dynamics/validate_state.hpp"
 #include "uavdyn/dynamics/state.hpp"
@@ -79,9 +82,17 @@ NamedVariable find_trim_variable(const std::string& name, const char* argument) 
       return {v, kRadPerDeg};
     }
   }
-  throw ConfigError(fmt::format("{}: unknown trim variable '{}' (one of {}; an angle may also be given in rad: "
+  std::vector<std::string> names;
+  for (int i = 0; i < kTrimVariableCount; ++i) {
+    const std::string si(trim_variable_name(static_cast<TrimVariable>(i)));
+    names.push_back(si);
+    if (si.ends_with("_rad")) {
+      names.push_back(si.substr(0, si.size() - 4) + "_deg");
+    }
+  }
+  throw ConfigError(fmt::format("{}: unknown trim variable '{}'{} (one of {}; an angle may also be given in rad: "
                                 "gamma_rad, ...)",
-                                argument, name, trim_variable_list()));
+                                argument, name, renamed_hint(name, names), trim_variable_list()));
 }
 
 TrimHold hold_of(const std::string& hold) {
@@ -162,10 +173,8 @@ constexpr double kMaxTrimTolerance = 1.0;
 /// solving, and more is a mistyped number.
 constexpr int kMaxTrimIterations = 1'000'000;
 
-py::object number_or_none(double x) { return std::isfinite(x) ? py::object(py::float_(x)) : py::object(py::none()); }
-
-TrimOutcome run_trim(const ModelPtr& model, double airspeed_mps, double gamma_deg, double radius_m, double altitude_m,
-                     double heading_deg, const std::string& hold, const std::vector<std::pair<std::string, double>>& fix,
+TrimOutcome run_trim(const ModelPtr& model, double airspeed_mps, double gamma_deg, double radius_m, double h_m,
+                     double yaw_deg, const std::string& hold, const std::vector<std::pair<std::string, double>>& fix,
                      const std::vector<std::pair<std::string, std::optional<double>>>& free, double tolerance,
                      int max_iterations) {
   if (!(std::isfinite(tolerance) && tolerance > 0.0)) {
@@ -180,8 +189,8 @@ TrimOutcome run_trim(const ModelPtr& model, double airspeed_mps, double gamma_de
   }
   // As make_trim_spec of the CLI: the steady trim, then the holds, then the releases.
   TrimSpec spec = TrimSpec::steady(airspeed_mps, gamma_deg * kRadPerDeg, radius_m, hold_of(hold));
-  spec.altitude = altitude_m;
-  spec.heading = heading_deg * kRadPerDeg;
+  spec.h = h_m;
+  spec.yaw = yaw_deg * kRadPerDeg;
   for (const auto& [name, value] : fix) {
     const NamedVariable v = find_trim_variable(name, "fix");
     spec.hold(v.variable, value * v.to_si);
@@ -211,38 +220,13 @@ std::vector<std::string> free_variables(const TrimSpec& spec) {
   return names;
 }
 
-/// The keys and values of `uavdyn trim --json` (trim_json of apps/uavdyn/trim_options.cpp).
-py::dict trim_dict(const TrimOutcome& t) {
-  const TrimResult& r = t.result;
-  py::dict d;
-  d["converged"] = r.converged;
-  d["message"] = r.message;
-  d["airspeed_mps"] = r.get(TrimVariable::airspeed);
-  d["gamma_rad"] = r.get(TrimVariable::gamma);
-  d["radius_m"] = number_or_none(t.spec.radius);
-  d["altitude_m"] = t.spec.altitude;
-  d["alpha_rad"] = r.get(TrimVariable::alpha);
-  d["beta_rad"] = r.get(TrimVariable::beta);
-  d["phi_rad"] = r.get(TrimVariable::roll);
-  d["theta_rad"] = r.pitch;
-  d["psi_rad"] = r.yaw;
-  d["elevator_rad"] = r.controls.elevator;
-  d["aileron_rad"] = r.controls.aileron;
-  d["rudder_rad"] = r.controls.rudder;
-  d["throttle"] = r.controls.throttle;
-  d["flaps_rad"] = r.controls.flaps;
-  d["residual_norm"] = r.residual_norm;
-  d["iterations"] = r.iterations;
-  d["evaluations"] = r.evaluations;
-  d["free_variables"] = free_variables(t.spec);
-  py::dict residual;
-  for (std::size_t i = 0; i < r.residual.size(); ++i) {
-    residual[py::str(r.residual_names[i])] = r.residual[i];
+/// The public attribute names of `self`'s type (for the hint at an old spelling).
+std::vector<std::string> attribute_names(const py::object& self) {
+  std::vector<std::string> names;
+  for (const py::handle name : py::module_::import("builtins").attr("dir")(py::type::of(self))) {
+    names.push_back(name.cast<std::string>());
   }
-  d["residual"] = residual;
-  d["state_names"] = r.state_names;
-  d["state"] = std::vector<double>(r.state.data(), r.state.data() + r.state.size());
-  return d;
+  return names;
 }
 
 AttitudeForm form_of(const std::string& form) {
@@ -253,35 +237,6 @@ AttitudeForm form_of(const std::string& form) {
     return AttitudeForm::euler;
   }
   throw ConfigError(fmt::format("form = '{}': must be 'quaternion' or 'euler'", form));
-}
-
-py::dict mode_dict(const Mode& m) {
-  // The keys of `uavdyn linearize --json`'s modes (None where JSON has null).
-  py::dict d;
-  d["name"] = m.name;
-  d["eigenvalue_re"] = m.eigenvalue.real();
-  d["eigenvalue_im"] = m.eigenvalue.imag();
-  d["wn_radps"] = m.wn;
-  d["zeta"] = number_or_none(m.zeta);
-  d["time_constant_s"] = number_or_none(m.time_constant);
-  d["time_to_half_or_double_s"] = number_or_none(m.time_to_half_or_double);
-  d["stable"] = m.stable;
-  return d;
-}
-
-py::dict tf_dict(const TransferFunctionCoefficients& c) {
-  py::dict d;
-  d["a_phi1"] = c.a_phi1;
-  d["a_phi2"] = c.a_phi2;
-  d["a_beta1"] = c.a_beta1;
-  d["a_beta2"] = c.a_beta2;
-  d["a_theta1"] = c.a_theta1;
-  d["a_theta2"] = c.a_theta2;
-  d["a_theta3"] = c.a_theta3;
-  d["a_V1"] = c.a_V1;
-  d["a_V2"] = c.a_V2;
-  d["a_V3"] = c.a_V3;
-  return d;
 }
 
 }  // namespace
@@ -353,17 +308,17 @@ void bind_analysis(py::module_& m) {
                              "air-mass-relative flight-path angle, climbing > 0 (rad)")
       .def_property_readonly("radius_m", [](const T& t) { return t.spec.radius; },
                              "turn radius (m): > 0 right, < 0 left, inf for straight flight")
-      .def_property_readonly("altitude_m", [](const T& t) { return t.spec.altitude; },
-                             "height of Bo above the ellipsoid (m)")
+      .def_property_readonly("h_m", [](const T& t) { return t.spec.h; },
+                             "height h of Bo above the ellipsoid (m)")
       .def_property_readonly("alpha_rad", [](const T& t) { return t.result.get(TrimVariable::alpha); },
                              "angle of attack (rad)")
       .def_property_readonly("beta_rad", [](const T& t) { return t.result.get(TrimVariable::beta); },
                              "sideslip (rad)")
-      .def_property_readonly("phi_rad", [](const T& t) { return t.result.get(TrimVariable::roll); },
-                             "bank (roll) angle phi (rad)")
-      .def_property_readonly("theta_rad", [](const T& t) { return t.result.pitch; }, "pitch angle theta (rad)")
-      .def_property_readonly("psi_rad", [](const T& t) { return t.result.yaw; },
-                             "yaw psi relative to the local NED (rad)")
+      .def_property_readonly("roll_rad", [](const T& t) { return t.result.get(TrimVariable::roll); },
+                             "bank (roll) angle of R_NB (rad)")
+      .def_property_readonly("pitch_rad", [](const T& t) { return t.result.pitch; }, "pitch angle of R_NB (rad)")
+      .def_property_readonly("yaw_rad", [](const T& t) { return t.result.yaw; },
+                             "yaw angle of R_NB, relative to the local NED (rad)")
       .def_property_readonly("elevator_rad", [](const T& t) { return t.result.controls.elevator; },
                              "elevator command (rad)")
       .def_property_readonly("aileron_rad", [](const T& t) { return t.result.controls.aileron; },
@@ -408,9 +363,17 @@ void bind_analysis(py::module_& m) {
       .def_property_readonly("state_names", [](const T& t) { return t.result.state_names; },
                              "names of the state entries (Model.state_names)")
       .def_property_readonly("model", [](const T& t) { return t.model; }, "the Model that was trimmed")
-      .def("to_dict", &trim_dict,
-           "The trim as `uavdyn trim --json` writes it: the same keys, rad and m/s, radius_m None for "
-           "straight flight, residual a dict by name, state a list.")
+      .def("to_dict", [](const T& t) { return to_dict(to_record(t.result, t.spec)); },
+           "The trim as `uavdyn trim --json` writes it (the record of uavdyn/analysis/records.hpp): the "
+           "same keys, rad and m/s, radius_m None for straight flight, residual a dict by name, state a "
+           "list.")
+      .def("spec_dict", [](const T& t) { return to_dict(to_record(t.spec)); },
+           "The trim spec as it was solved: radius_m (None: straight), h_m, yaw_rad, held (name: value) "
+           "and free (name: initial guess), SI and rad.")
+      .def("__getattr__", [](const py::object& self, const std::string& name) -> py::object {
+        throw py::attribute_error(fmt::format("'TrimResult' object has no attribute '{}'{}", name,
+                                              renamed_hint(name, attribute_names(self))));
+      })
       .def("__repr__", [](const T& t) {
         return fmt::format("TrimResult(converged={}, message='{}', airspeed_mps={}, alpha_rad={}, throttle={})",
                            t.result.converged ? "True" : "False", t.result.message,
@@ -419,10 +382,10 @@ void bind_analysis(py::module_& m) {
       });
 
   m.def("_trim", &run_trim, py::arg("model"), py::kw_only(), py::arg("airspeed_mps"), py::arg("gamma_deg"),
-        py::arg("radius_m"), py::arg("altitude_m"), py::arg("heading_deg"), py::arg("hold"), py::arg("fix"),
+        py::arg("radius_m"), py::arg("h_m"), py::arg("yaw_deg"), py::arg("hold"), py::arg("fix"),
         py::arg("free"), py::arg("tolerance"), py::arg("max_iterations"),
         "The trim of `model` (uavdyn::trim): TrimSpec::steady(airspeed_mps (m/s), gamma_deg (deg), radius_m "
-        "(m), hold), at altitude_m (m) and heading_deg (deg), then each (name, value) of fix held and each "
+        "(m), hold), at h_m (m) and yaw_deg (deg), then each (name, value) of fix held and each "
         "(name, guess or None) of free released, as `uavdyn trim --fix/--free` do; tolerance in (0, 1], "
         "max_iterations in [1, 1e6]. Use uavdyn.trim.");
 
@@ -444,6 +407,9 @@ void bind_analysis(py::module_& m) {
                     "columns of B and D: elevator_rad, aileron_rad, rudder_rad, throttle, flaps_rad (or the "
                     "decoupled models' two)")
       .def_readonly("output_names", &LinearModel::output_names, "rows of C and D (empty without outputs)")
+      .def("to_dict", [](const LinearModel& l) { return to_dict(to_record(l)); },
+           "The model as `uavdyn linearize --json` writes it: state_names, input_names, A, B (lists of "
+           "rows), and output_names, C, D when it has outputs.")
       .def("__copy__", [](const LinearModel& l) { return l; })
       .def("__deepcopy__", [](const LinearModel& l, py::dict) { return l; }, py::arg("memo"))
       .def("__repr__", [](const LinearModel& l) {
@@ -503,7 +469,7 @@ void bind_analysis(py::module_& m) {
           },
           "the eigenvector, a new complex128 array in the order of state_names, largest entry scaled to 1")
       .def_readonly("state_names", &Mode::state_names, "the linear model's states (the eigenvector's entries)")
-      .def("to_dict", &mode_dict,
+      .def("to_dict", [](const Mode& mo) { return to_dict(to_record(mo)); },
            "The mode as `uavdyn linearize --json` writes it: name, eigenvalue_re, eigenvalue_im, wn_radps, "
            "zeta, time_constant_s, time_to_half_or_double_s (None where not finite), stable.")
       .def("__repr__", [](const Mode& mo) {
@@ -536,7 +502,8 @@ void bind_analysis(py::module_& m) {
       .def_readonly("a_V1", &TF::a_V1, "(1/s)")
       .def_readonly("a_V2", &TF::a_V2, "(m/s^2 per unit throttle)")
       .def_readonly("a_V3", &TF::a_V3, "(m/s^2 per rad of pitch)")
-      .def("to_dict", &tf_dict, "The coefficients by name, as `uavdyn linearize --json` writes them.")
+      .def("to_dict", [](const TF& c) { return to_dict(to_record(c)); },
+           "The coefficients by name, as `uavdyn linearize --json` writes them.")
       .def("__repr__", [](const TF& c) {
         return fmt::format("TransferFunctionCoefficients(a_phi1={}, a_phi2={}, a_beta1={}, a_beta2={}, a_theta1={}, "
                            "a_theta2={}, a_theta3={}, a_V1={}, a_V2={}, a_V3={})",
@@ -553,6 +520,16 @@ void bind_analysis(py::module_& m) {
       "The transfer-function coefficients at a trim (a TrimResult of uavdyn.trim), from numerical "
       "derivatives of its model (docs/models.md, 'Transfer functions'); NaN in every field when the trim "
       "did not converge.");
+  m.def(
+      "_linear_analysis_dict",
+      [](const TrimOutcome& t, const LinearModel& full, const LinearModel& full_euler, const LinearModel& lon,
+         const LinearModel& lat, const std::vector<Mode>& modes, const TF& tf) {
+        return to_dict(to_record(LinearAnalysisParts{t.result, t.spec, full, full_euler, lon, lat, modes, tf}));
+      },
+      py::arg("trim"), py::arg("full"), py::arg("full_euler"), py::arg("longitudinal"), py::arg("lateral"),
+      py::arg("modes"), py::arg("transfer_functions"),
+      "The analysis as `uavdyn linearize --json` writes it (trim, full, full_euler, longitudinal, lateral, "
+      "modes, transfer_functions). Use uavdyn.LinearAnalysis.to_dict.");
 }
 
 }  // namespace uavdyn::python

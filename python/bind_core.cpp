@@ -1,13 +1,16 @@
-// core: the exceptions, and the NumPy helpers of bindings.hpp.
+// core: the exceptions, the table of renamed names (old spellings), and the NumPy helpers of bindings.hpp.
 #include <fmt/format.h>
+#include <pybind11/stl.h>
 
 #include <cmath>
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "bindings.hpp"
 #include "uavdyn/core/error.hpp"
+#include "uavdyn/core/renamed_name.hpp"
 
 namespace uavdyn::python {
 
@@ -90,6 +93,14 @@ void bind_core(py::module_& m) {
       "Bad configuration or input (uavdyn::ConfigError), a ValueError. The message names the file "
       "and line where known, the key, the value and the rule, e.g. "
       "'s.yaml:14: simulation.step_s = -1: must be finite and > 0'.";
+  m.def(
+      "_renamed_name",
+      [](const std::string& name, const std::vector<std::string>& candidates) {
+        return find_renamed_name(name, candidates);
+      },
+      py::arg("name"), py::arg("candidates"),
+      "The new spelling of an old name when it is one of candidates (uavdyn::find_renamed_name: "
+      "altitude -> h, heading -> yaw, phi/theta/psi -> roll/pitch/yaw), else None.");
 }
 
 }  // namespace uavdyn::python

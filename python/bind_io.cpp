@@ -6,8 +6,10 @@
 #include <fmt/format.h>
 
 #include "bindings.hpp"
+#include "record_dict.hpp"
 #include "uavdyn/io/csv_log_reader.hpp"
 #include "uavdyn/io/scenario.hpp"
+#include "uavdyn/io/scenario_record.hpp"
 #include "uavdyn/io/scenario_text.hpp"
 
 namespace uavdyn::python {
@@ -57,6 +59,10 @@ void bind_io(py::module_& m) {
                              "longitude of the NED origin No (deg)")
       .def_property_readonly("origin_h_m", [](const Scenario& s) { return s.earth.origin.h; },
                              "height of the NED origin No above the ellipsoid (m)")
+      .def("to_dict", [](const Scenario& s) { return to_dict(to_record(s)); },
+           "The resolved settings (defaults filled in, SI and rad) as `uavdyn sim --settings-json` writes "
+           "them (uavdyn/io/scenario_record.hpp): file, vehicle, earth, gravity, atmosphere, wind, "
+           "turbulence, gusts, initial (the trim spec when it starts from a trim), simulation, output.")
       .def("__copy__", [](const Scenario& s) { return s; })
       .def("__deepcopy__", [](const Scenario& s, py::dict) { return s; }, py::arg("memo"))
       .def("__repr__", [](const Scenario& s) {

@@ -68,7 +68,7 @@ py::array_t<double> new_array(std::vector<py::ssize_t> shape);
 /// `data.size()` must equal the product of `shape`.
 py::array_t<double> array_owning(std::vector<double>&& data, std::vector<py::ssize_t> shape);
 
-void bind_core(py::module_& m);      // ConfigError
+void bind_core(py::module_& m);      // ConfigError, _renamed_name
 void bind_math(py::module_& m);      // Euler angles, quaternions, DCMs (vectorized)
 void bind_frames(py::module_& m);    // geodetic, ECEF, NED, wind triangle (vectorized)
 void bind_dynamics(py::module_& m);  // Controls, EulerAngles, AirData, FlightCondition

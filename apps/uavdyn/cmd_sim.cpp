@@ -11,9 +11,11 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "record_json.hpp"
 #include "uavdyn/io/csv_log.hpp"
 #include "uavdyn/math/euler.hpp"
 #include "uavdyn/io/scenario.hpp"
+#include "uavdyn/io/scenario_record.hpp"
 #include "uavdyn/io/scenario_start.hpp"
 #include "uavdyn/sim/control_timeline.hpp"
 #include "uavdyn/sim/log_columns.hpp"
@@ -64,6 +66,7 @@ struct SimOptions {
   bool no_output = false;
   bool quiet = false;
   bool component_forces = false;  ///< --component-forces (or output.component_forces)
+  bool settings_json = false;     ///< --settings-json: print the resolved settings, do not fly
 };
 
 /// Ranges of a few flight variables over the logged samples, for the closing summary.
@@ -100,6 +103,10 @@ struct FlightSummary {
 int run_sim(const SimOptions& opt) {
   const StopSignals signals;  // from the start: a signal during the trim stops the run at t = 0
   const Scenario scenario = load_scenario(opt.scenario);
+  if (opt.settings_json) {
+    std::printf("%s\n", to_json(to_record(scenario)).dump(2).c_str());
+    return 0;
+  }
   const Model model = build_model(scenario);
   const std::string out_path = opt.output.empty() ? scenario.output_file : opt.output;
   if (out_path.empty() && !opt.no_output) {
@@ -188,6 +195,9 @@ void register_sim_command(CLI::App& app) {
   sub->add_flag("--component-forces", opt->component_forces,
                 "also log the force and moment of each component in body axes (Fx_aero_N ... Mz_<prop>_Nm, "
                 "Fx_gravity_N ...), as output.component_forces: true does");
+  sub->add_flag("--settings-json", opt->settings_json,
+                "print the scenario's resolved settings (defaults filled in, SI and rad) as one JSON object "
+                "and exit without flying");
   set_action(sub, [opt] { return run_sim(*opt); });
 }
 

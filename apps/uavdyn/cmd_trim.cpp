@@ -3,7 +3,9 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "record_json.hpp"
 #include "trim_options.hpp"
+#include "uavdyn/analysis/records.hpp"
 
 namespace uavdyn::cli {
 
@@ -16,7 +18,7 @@ void register_trim_command(CLI::App& app) {
     const TrimSpec spec = make_trim_spec(*options);
     const TrimResult r = trim(model, spec);
     if (options->json) {
-      std::printf("%s\n", trim_json(r, spec).dump(2).c_str());
+      std::printf("%s\n", to_json(to_record(r, spec)).dump(2).c_str());
     } else {
       print_trim_table(stdout, options->airframe, r, spec);
     }

@@ -13,6 +13,7 @@
 
 #include "uavdyn/core/closest_name.hpp"
 #include "uavdyn/core/printable.hpp"
+#include "uavdyn/core/renamed_name.hpp"
 #include "uavdyn/io/input_file.hpp"
 
 namespace uavdyn::cli {
@@ -69,6 +70,10 @@ std::string did_you_mean(std::string_view word, const std::vector<std::string>& 
   // "--quite=1": the option's name is the part before '='. A one-letter option ("-x") is one edit
   // from every other: no guess.
   const std::string_view name = word.substr(0, word.find('='));
+  const std::string renamed = renamed_hint(name, candidates);  // "--altitude-m": use '--h-m'
+  if (!renamed.empty()) {
+    return renamed;
+  }
   const std::optional<std::string> guess =
       name.size() > 2 ? find_closest_name(name, candidates) : std::optional<std::string>();
   return guess ? fmt::format(" (did you mean '{}'?)", *guess) : "";

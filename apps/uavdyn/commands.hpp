@@ -24,8 +24,9 @@ int run_selected(const CLI::App& app);
 /// help and version go to stdout with status 0; a usage error writes "error: ..." to stderr with
 /// status 2: "unknown command 'simm' (did you mean 'sim'?); commands: ...", "no command given;
 /// commands: ...", "sim: unexpected argument 'b.yaml'", "sim: unknown option '--quite' (did you
-/// mean '--quiet'?)", or CLI11's own message after the command's name; then where to find help
-/// ("Run 'uavdyn sim --help' ..."). Text from the command line is shown with printable(). With
+/// mean '--quiet'?)", "trim: unknown option '--altitude-m' (renamed: use '--h-m')" (an old
+/// spelling, uavdyn/core/renamed_name.hpp), or CLI11's own message after the command's name; then
+/// where to find help ("Run 'uavdyn sim --help' ..."). Text from the command line is shown with printable(). With
 /// `help_asked` (asks_for_help), a usage error gives way to the help of the command instead
 /// (stdout, status 0), so that `uavdyn sim /dev/zero --help` shows sim's help.
 int report_parse_error(const CLI::App& app, const CLI::ParseError& e, bool help_asked);

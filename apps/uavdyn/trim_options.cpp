@@ -5,9 +5,11 @@
 #include <fmt/format.h>
 #include <limits>
 #include <string_view>
+#include <vector>
 
 #include "commands.hpp"
 #include "uavdyn/core/error.hpp"
+#include "uavdyn/core/renamed_name.hpp"
 #include "uavdyn/io/flight_setup.hpp"
 #include "uavdyn/math/types.hpp"
 
@@ -48,7 +50,12 @@ const CliVariable& find_variable(const std::string& name, const std::string& opt
       return c;
     }
   }
-  throw ConfigError(fmt::format("{} {}: unknown trim variable '{}' (one of {})", option, name, name, cli_variable_list()));
+  std::vector<std::string> names;
+  for (const CliVariable& c : kCliVariables) {
+    names.emplace_back(c.name);
+  }
+  throw ConfigError(fmt::format("{} {}: unknown trim variable '{}'{} (one of {})", option, name, name,
+                                renamed_hint(name, names), cli_variable_list()));
 }
 
 /// "NAME=VALUE" (VALUE required when `need_value`) into the variable and its SI value.
@@ -103,8 +110,8 @@ void add_trim_options(CLI::App* sub, TrimCliOptions& o) {
   sub->add_option("--gamma-deg", o.gamma_deg, "flight-path angle relative to the air mass, climbing > 0 (deg)")
       ->capture_default_str();
   sub->add_option("--radius-m", o.radius_m, "turn radius (m): > 0 right, < 0 left, inf straight")->capture_default_str();
-  sub->add_option("--altitude-m", o.altitude_m, "height above the ellipsoid (m)")->capture_default_str();
-  sub->add_option("--heading-deg", o.heading_deg, "yaw psi relative to north (deg)")->capture_default_str();
+  sub->add_option("--h-m", o.h_m, "height h above the ellipsoid (m)")->capture_default_str();
+  sub->add_option("--yaw-deg", o.yaw_deg, "yaw (Euler angle of R_NB) relative to north (deg)")->capture_default_str();
   sub->add_option("--wind-ned-mps", o.wind_ned_mps, "steady wind N E D (m/s); the trim is relative to the air mass")
       ->expected(3);
   sub->add_option("--density-kgpm3", o.density_kgpm3, "constant air density (kg/m^3) instead of US 1976");
@@ -142,8 +149,8 @@ Model build_trim_model(const TrimCliOptions& o) {
 TrimSpec make_trim_spec(const TrimCliOptions& o) {
   const TrimHold hold = o.hold == "roll" ? TrimHold::roll : o.hold == "sideslip" ? TrimHold::sideslip : TrimHold::automatic;
   TrimSpec spec = TrimSpec::steady(o.airspeed_mps, o.gamma_deg * kRadPerDeg, parse_radius(o.radius_m), hold);
-  spec.altitude = o.altitude_m;
-  spec.heading = o.heading_deg * kRadPerDeg;
+  spec.h = o.h_m;
+  spec.yaw = o.yaw_deg * kRadPerDeg;
   for (const std::string& text : o.holds) {
     const auto [v, value] = parse_assignment(text, "--fix", true);
     spec.hold(v->variable, *value);
@@ -155,48 +162,10 @@ TrimSpec make_trim_spec(const TrimCliOptions& o) {
   return spec;
 }
 
-nlohmann::ordered_json trim_json(const TrimResult& r, const TrimSpec& spec) {
-  nlohmann::ordered_json j;
-  j["converged"] = r.converged;
-  j["message"] = r.message;
-  j["airspeed_mps"] = r.get(TrimVariable::airspeed);
-  j["gamma_rad"] = r.get(TrimVariable::gamma);
-  j["radius_m"] = std::isfinite(spec.radius) ? nlohmann::ordered_json(spec.radius) : nlohmann::ordered_json(nullptr);
-  j["altitude_m"] = spec.altitude;
-  j["alpha_rad"] = r.get(TrimVariable::alpha);
-  j["beta_rad"] = r.get(TrimVariable::beta);
-  j["phi_rad"] = r.get(TrimVariable::roll);
-  j["theta_rad"] = r.pitch;
-  j["psi_rad"] = r.yaw;
-  j["elevator_rad"] = r.controls.elevator;
-  j["aileron_rad"] = r.controls.aileron;
-  j["rudder_rad"] = r.controls.rudder;
-  j["throttle"] = r.controls.throttle;
-  j["flaps_rad"] = r.controls.flaps;
-  j["residual_norm"] = r.residual_norm;
-  j["iterations"] = r.iterations;
-  j["evaluations"] = r.evaluations;
-  nlohmann::ordered_json free = nlohmann::ordered_json::array();
-  for (int i = 0; i < kTrimVariableCount; ++i) {
-    if (spec.free[static_cast<std::size_t>(i)]) {
-      free.push_back(trim_variable_name(static_cast<TrimVariable>(i)));
-    }
-  }
-  j["free_variables"] = free;
-  nlohmann::ordered_json residual;
-  for (std::size_t i = 0; i < r.residual.size(); ++i) {
-    residual[r.residual_names[i]] = r.residual[i];
-  }
-  j["residual"] = residual;
-  j["state_names"] = r.state_names;
-  j["state"] = std::vector<double>(r.state.data(), r.state.data() + r.state.size());
-  return j;
-}
-
 void print_trim_table(std::FILE* out, const std::string& airframe, const TrimResult& r, const TrimSpec& spec) {
   const std::string turn = std::isfinite(spec.radius) ? fmt::format("turn radius {:g} m", spec.radius) : "straight";
-  std::fprintf(out, "trim of %s: Va %g m/s, gamma %g deg, %s, h %g m, heading %g deg\n", airframe.c_str(),
-               r.get(TrimVariable::airspeed), r.get(TrimVariable::gamma) * kDegPerRad, turn.c_str(), spec.altitude,
+  std::fprintf(out, "trim of %s: Va %g m/s, gamma %g deg, %s, h %g m, yaw %g deg\n", airframe.c_str(),
+               r.get(TrimVariable::airspeed), r.get(TrimVariable::gamma) * kDegPerRad, turn.c_str(), spec.h,
                r.yaw * kDegPerRad);
   std::fprintf(out, "%s: %s\n\n", r.converged ? "converged" : "NOT CONVERGED", r.message.c_str());
   auto row = [&](const char* name, double value, const char* unit, bool is_free) {

@@ -1,9 +1,9 @@
 #pragma once
 // The options shared by `uavdyn trim` and `uavdyn linearize`: the airframe, the flight condition
-// and the environment; and the trim's report, as a table and as JSON.
+// and the environment; and the trim's report as a table (its JSON is the library's record,
+// uavdyn/analysis/records.hpp, written by record_json.hpp).
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,8 +18,8 @@ struct TrimCliOptions {
   double airspeed_mps = 25.0;
   double gamma_deg = 0.0;
   std::string radius_m = "inf";
-  double altitude_m = 100.0;
-  double heading_deg = 0.0;
+  double h_m = 100.0;
+  double yaw_deg = 0.0;
   std::vector<double> wind_ned_mps;
   std::optional<double> density_kgpm3;
   std::optional<double> gravity_mps2;
@@ -40,9 +40,6 @@ Model build_trim_model(const TrimCliOptions& o);
 /// The trim spec of the options (throws ConfigError for a bad --hold or --free).
 TrimSpec make_trim_spec(const TrimCliOptions& o);
 
-/// The trim's JSON object: converged, the variables in rad, the controls, the residuals, the
-/// state with its names.
-nlohmann::ordered_json trim_json(const TrimResult& r, const TrimSpec& spec);
 /// The readable table of a trim.
 void print_trim_table(std::FILE* out, const std::string& airframe, const TrimResult& r, const TrimSpec& spec);
 

@@ -22,7 +22,7 @@ turbulence:
   model: dryden
   severity: moderate          # MIL-F-8785C: W20 = 30 kt at low altitude
 initial:
-  trim: {airspeed_mps: 25, h_m: 300, heading_deg: 0}
+  trim: {airspeed_mps: 25, h_m: 300, yaw_deg: 0}
 controls:
   events:
     - {type: doublet, channel: elevator, start_s: 5, duration_s: 2, amplitude_deg: 2}

@@ -63,10 +63,10 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     model = uavdyn.Model.from_airframe("aerosonde", density_kgpm3=DENSITY_KGPM3, gravity_mps2=GRAVITY_MPS2)
-    trim = uavdyn.trim(model, airspeed_mps=AIRSPEED_MPS, altitude_m=100.0)
+    trim = uavdyn.trim(model, airspeed_mps=AIRSPEED_MPS, h_m=100.0)
     assert trim.converged, trim.message
     print(f"trim: {trim.message}")
-    for name in ("alpha_rad", "theta_rad", "elevator_rad", "aileron_rad", "rudder_rad"):
+    for name in ("alpha_rad", "pitch_rad", "elevator_rad", "aileron_rad", "rudder_rad"):
         print(f"  {name[:-4]:<9} {math.degrees(getattr(trim, name)):9.4f} deg")
     print(f"  throttle  {trim.throttle:9.4f}")
 

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import uavdyn
-from conftest import run_cli
+from conftest import run_cli, run_python
 
 # The CLI's options of the comparison and the same model from Python.
 SETUP = ("--density-kgpm3", "1.2682", "--gravity-mps2", "9.81")
@@ -70,9 +70,9 @@ def test_calc_derivative_shape_and_size_check(model, trimmed):
 def test_trim_result_fields(trimmed, model):
     r = trimmed
     assert r.converged and r.message.startswith("trimmed")
-    assert r.airspeed_mps == 25.0 and r.gamma_rad == 0.0 and r.phi_rad == 0.0
-    assert math.isinf(r.radius_m) and r.altitude_m == 100.0
-    for name in ("alpha_rad", "beta_rad", "theta_rad", "psi_rad", "elevator_rad", "aileron_rad", "rudder_rad",
+    assert r.airspeed_mps == 25.0 and r.gamma_rad == 0.0 and r.roll_rad == 0.0
+    assert math.isinf(r.radius_m) and r.h_m == 100.0
+    for name in ("alpha_rad", "beta_rad", "pitch_rad", "yaw_rad", "elevator_rad", "aileron_rad", "rudder_rad",
                  "throttle", "flaps_rad", "residual_norm"):
         assert isinstance(getattr(r, name), float), name
     assert isinstance(r.iterations, int) and r.iterations >= 1 and r.evaluations >= r.iterations
@@ -88,10 +88,10 @@ def test_trim_result_fields(trimmed, model):
 
 
 def test_trim_accepts_an_airframe_name_and_degrees():
-    r = uavdyn.trim("aerosonde", airspeed_mps=22.0, gamma_deg=3.0, heading_deg=90.0)
+    r = uavdyn.trim("aerosonde", airspeed_mps=22.0, gamma_deg=3.0, yaw_deg=90.0)
     assert r.converged, r.message
     assert r.gamma_rad == pytest.approx(math.radians(3.0), rel=1e-15)
-    assert r.psi_rad == pytest.approx(math.radians(90.0), rel=1e-15)
+    assert r.yaw_rad == pytest.approx(math.radians(90.0), rel=1e-15)
 
 
 def test_custom_trim_with_fix_and_free(model, trimmed):
@@ -107,13 +107,41 @@ def test_custom_trim_with_fix_and_free(model, trimmed):
 def test_a_turn_is_coordinated(model):
     r = uavdyn.trim(model, airspeed_mps=25.0, radius_m=150.0)
     assert r.converged, r.message
-    assert r.radius_m == 150.0 and r.beta_rad == 0.0 and r.phi_rad > 0.0
+    assert r.radius_m == 150.0 and r.beta_rad == 0.0 and r.roll_rad > 0.0
 
 
 def test_trim_keywords_carry_their_units():
     params = inspect.signature(uavdyn.trim).parameters
-    assert list(params)[1:7] == ["airspeed_mps", "gamma_deg", "radius_m", "altitude_m", "heading_deg", "hold"]
+    assert list(params)[1:7] == ["airspeed_mps", "gamma_deg", "radius_m", "h_m", "yaw_deg", "hold"]
     assert all(p.kind is inspect.Parameter.KEYWORD_ONLY for p in list(params.values())[1:])
+
+
+@pytest.mark.parametrize("old, new", [("altitude_m", "h_m"), ("heading_deg", "yaw_deg")])
+def test_an_old_trim_keyword_names_the_new_one(old, new):
+    with pytest.raises(TypeError, match=rf"trim\(\) got an unexpected keyword argument '{old}' \(renamed: use '{new}'\)"):
+        uavdyn.trim("aerosonde", **{old: 1.0})
+
+
+@pytest.mark.parametrize("old, new", [("phi_rad", "roll_rad"), ("theta_rad", "pitch_rad"), ("psi_rad", "yaw_rad"),
+                                      ("altitude_m", "h_m")])
+def test_an_old_result_name_names_the_new_one(trimmed, old, new):
+    with pytest.raises(AttributeError, match=rf"no attribute '{old}' \(renamed: use '{new}'\)"):
+        getattr(trimmed, old)
+    assert old not in trimmed.to_dict() and new in trimmed.to_dict()
+
+
+def test_an_old_trim_variable_names_the_new_one(model):
+    with pytest.raises(uavdyn.ConfigError, match=r"unknown trim variable 'phi_deg' \(renamed: use 'roll_deg'\)"):
+        uavdyn.trim(model, fix={"phi_deg": 5.0})
+
+
+def test_the_spec_as_solved(model):
+    r = uavdyn.trim(model, airspeed_mps=22.0, radius_m=-150.0, h_m=250.0, yaw_deg=30.0)
+    d = r.spec_dict()
+    assert list(d) == ["radius_m", "h_m", "yaw_rad", "held", "free"]
+    assert d["radius_m"] == -150.0 and d["h_m"] == 250.0 and d["yaw_rad"] == pytest.approx(math.radians(30.0), rel=1e-15)
+    assert list(d["free"]) == r.free_variables and d["held"]["airspeed_mps"] == 22.0 and d["held"]["beta_rad"] == 0.0
+    assert uavdyn.trim(model).spec_dict()["radius_m"] is None
 
 
 def test_a_malformed_trim_raises_config_error(model):
@@ -223,7 +251,7 @@ def test_trim_agrees_with_the_cli(cli, trimmed):
     assert rc == 0
     assert trimmed.to_dict() == j
     # The named fields, one by one (to_dict is built from the same numbers).
-    for key in ("alpha_rad", "beta_rad", "phi_rad", "theta_rad", "psi_rad", "elevator_rad", "aileron_rad",
+    for key in ("alpha_rad", "beta_rad", "roll_rad", "pitch_rad", "yaw_rad", "h_m", "elevator_rad", "aileron_rad",
                 "rudder_rad", "throttle", "airspeed_mps", "gamma_rad", "residual_norm", "iterations"):
         assert getattr(trimmed, key) == j[key], key
     assert trimmed.state.tolist() == j["state"] and trimmed.state_names == j["state_names"]
@@ -232,9 +260,9 @@ def test_trim_agrees_with_the_cli(cli, trimmed):
 
 def test_a_custom_trim_agrees_with_the_cli(cli, model):
     rc, j = cli_json(cli, "trim", "--airspeed-mps", "23", "--radius-m", "-200", "--gamma-deg", "2",
-                     "--fix", "throttle=0.6", "--free", "airspeed_mps", "--heading-deg", "30")
+                     "--fix", "throttle=0.6", "--free", "airspeed_mps", "--yaw-deg", "30", "--h-m", "321")
     r = uavdyn.trim(model, airspeed_mps=23.0, radius_m=-200.0, gamma_deg=2.0, fix={"throttle": 0.6},
-                    free=["airspeed_mps"], heading_deg=30.0)
+                    free=["airspeed_mps"], yaw_deg=30.0, h_m=321.0)
     assert rc == (0 if r.converged else 1)
     assert r.to_dict() == j
 
@@ -295,3 +323,18 @@ def test_the_modes_command(tmp_path):
     r = run_python("-m", "uavdyn", "modes", "aerosonde", "--fix", "thrust=1", "-o", str(tmp_path / "x.png"))
     assert r.returncode == 1 and "unknown trim variable" in r.stderr
     assert run_python("-m", "uavdyn", "modes").returncode == 2
+
+
+def test_the_scenario_settings_agree_with_the_cli(cli, root):
+    path = root / "examples" / "aerosonde" / "doublet_in_turbulence.yaml"
+    r = run_cli(cli, "sim", str(path), "--settings-json")
+    assert r.returncode == 0, r.stderr
+    d = uavdyn.load_scenario(path).to_dict()
+    assert d == json.loads(r.stdout)
+    assert d["initial"]["trim"]["h_m"] == 300.0 and "yaw_rad" in d["initial"]["trim"]
+
+
+def test_the_python_command_line_names_the_new_option(tmp_path):
+    r = run_python("-m", "uavdyn", "modes", "aerosonde", "--altitude-m", "50", "-o", str(tmp_path / "p.png"))
+    assert r.returncode == 2
+    assert "error: modes: unknown option '--altitude-m' (renamed: use '--h-m')" in r.stderr

@@ -41,8 +41,8 @@ def _parser() -> argparse.ArgumentParser:
     modes.add_argument("--gamma-deg", type=float, default=0.0, help="flight-path angle, climbing > 0 (deg)")
     modes.add_argument("--radius-m", type=float, default=float("inf"),
                        help="turn radius (m): > 0 right, < 0 left, inf straight")
-    modes.add_argument("--altitude-m", type=float, default=100.0, help="height above the ellipsoid (m)")
-    modes.add_argument("--heading-deg", type=float, default=0.0, help="yaw relative to north (deg)")
+    modes.add_argument("--h-m", type=float, default=100.0, help="height h above the ellipsoid (m)")
+    modes.add_argument("--yaw-deg", type=float, default=0.0, help="yaw (Euler angle of R_NB) relative to north (deg)")
     modes.add_argument("--wind-ned-mps", type=float, nargs=3, default=None, metavar=("N", "E", "D"),
                        help="steady wind (m/s, NED)")
     modes.add_argument("--density-kgpm3", type=float, default=None, help="constant air density (kg/m^3)")
@@ -100,7 +100,7 @@ def _modes(args: argparse.Namespace) -> int:
                                            gravity_mps2=args.gravity_mps2, wind_ned_mps=args.wind_ned_mps,
                                            earth=args.earth, lat_deg=args.lat_deg, lon_deg=args.lon_deg)
         trim = uavdyn.trim(model, airspeed_mps=args.airspeed_mps, gamma_deg=args.gamma_deg, radius_m=args.radius_m,
-                           altitude_m=args.altitude_m, heading_deg=args.heading_deg, hold=args.hold,
+                           h_m=args.h_m, yaw_deg=args.yaw_deg, hold=args.hold,
                            fix=_assignments(args.fix, "--fix", True), free=_assignments(args.free, "--free", False))
         if not trim.converged:
             print(f"error: the trim did not converge, nothing to linearize about: {trim.message}", file=sys.stderr)
@@ -119,8 +119,34 @@ def _modes(args: argparse.Namespace) -> int:
     return 0
 
 
+def _renamed_option(parser: argparse.ArgumentParser, argv: Sequence[str]) -> Optional[str]:
+    """The message for an old option spelling (``--altitude-m``: use ``--h-m``), as ``uavdyn trim``
+    refuses it, or None."""
+    from . import _uavdyn
+
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for name, sub in action.choices.items():
+                if name not in argv:
+                    continue
+                options = [o for a in sub._actions for o in a.option_strings]
+                for word in argv:
+                    option = word.partition("=")[0]
+                    if option.startswith("--") and option not in options:
+                        new = _uavdyn._renamed_name(option, options)
+                        if new is not None:
+                            return f"{name}: unknown option '{option}' (renamed: use '{new}')"
+    return None
+
+
 def main(argv: Optional[Sequence[str]] = None) -> int:
-    args = _parser().parse_args(argv)
+    parser = _parser()
+    words = list(sys.argv[1:] if argv is None else argv)
+    renamed = _renamed_option(parser, words)
+    if renamed is not None:
+        print(f"error: {renamed}", file=sys.stderr)
+        return 2
+    args = parser.parse_args(argv)
     if args.command == "plot":
         from . import read_csv_log
         from .plot import save_run_plot

@@ -15,6 +15,7 @@ from numpy.typing import ArrayLike
 
 from . import _uavdyn
 from ._arrays import as_float, as_int, as_number
+from ._renamed import refuse_renamed
 from ._uavdyn import LinearModel, Mode, Model, TransferFunctionCoefficients, TrimResult
 
 #: What trim() and linearize() accept as the model: a Model, a Scenario (its model), or an
@@ -46,14 +47,15 @@ def _free_list(free: Union[None, str, Iterable[str], Mapping[str, Optional[float
     return [(str(k), None) for k in free]
 
 
+@refuse_renamed
 def trim(
     model: ModelLike,
     *,
     airspeed_mps: float = 25.0,
     gamma_deg: float = 0.0,
     radius_m: float = math.inf,
-    altitude_m: float = 100.0,
-    heading_deg: float = 0.0,
+    h_m: float = 100.0,
+    yaw_deg: float = 0.0,
     hold: str = "auto",
     fix: Optional[Mapping[str, float]] = None,
     free: Union[None, str, Iterable[str], Mapping[str, Optional[float]]] = None,
@@ -70,8 +72,8 @@ def trim(
         airspeed_mps: airspeed Va relative to the air mass (m/s).
         gamma_deg: air-mass-relative flight-path angle, climbing > 0 (deg).
         radius_m: turn radius (m): > 0 right, < 0 left, ``math.inf`` straight.
-        altitude_m: height above the ellipsoid (m).
-        heading_deg: yaw psi relative to north (deg).
+        h_m: height h above the ellipsoid (m).
+        yaw_deg: yaw (the Euler angle of R_NB) relative to north (deg).
         hold: "auto" (wings level when straight, coordinated, beta = 0, in a turn), "roll" (bank
             held, sideslip free) or "sideslip" (sideslip held, bank free).
         fix: custom trim: variables held at a value, e.g. ``{"throttle": 0.6, "elevator_deg": -5}``.
@@ -93,7 +95,8 @@ def trim(
         ConfigError: a malformed trim: an unknown variable name, not exactly 6 free variables, a
             non-finite value, airspeed <= 0, radius 0 or NaN, a bad ``hold``, a tolerance outside
             (0, 1], max_iterations outside [1, 10^6].
-        TypeError: None, a boolean or a string where a number is due (naming the argument).
+        TypeError: None, a boolean or a string where a number is due (naming the argument); an old
+            keyword (``altitude_m``, ``heading_deg``), naming the new one.
     """
     if fix is not None and not isinstance(fix, Mapping):
         raise TypeError(f"fix must be a dict of trim variable names to values, got {type(fix).__name__}")
@@ -102,8 +105,7 @@ def trim(
     fix_list = [(str(k), as_number(v, f"fix[{k!r}]")) for k, v in (fix or {}).items()]
     return _uavdyn._trim(as_model(model), airspeed_mps=as_number(airspeed_mps, "airspeed_mps"),
                          gamma_deg=as_number(gamma_deg, "gamma_deg"), radius_m=as_number(radius_m, "radius_m"),
-                         altitude_m=as_number(altitude_m, "altitude_m"),
-                         heading_deg=as_number(heading_deg, "heading_deg"), hold=hold, fix=fix_list,
+                         h_m=as_number(h_m, "h_m"), yaw_deg=as_number(yaw_deg, "yaw_deg"), hold=hold, fix=fix_list,
                          free=_free_list(free), tolerance=as_number(tolerance, "tolerance"),
                          max_iterations=_iterations(max_iterations))
 
@@ -115,6 +117,7 @@ def _iterations(value: Any) -> int:
     return n
 
 
+@refuse_renamed
 def linearize(
     at: Union[TrimResult, ModelLike],
     state: Optional[ArrayLike] = None,
@@ -183,20 +186,13 @@ class LinearAnalysis:
         raise KeyError(f"no mode named {name!r} (modes: {', '.join(m.name for m in self.modes)})")
 
     def to_dict(self) -> dict[str, Any]:
-        """The analysis as ``uavdyn linearize --json`` writes it (matrices as lists of rows)."""
-
-        def lin(m: LinearModel) -> dict[str, Any]:
-            return {"state_names": m.state_names, "input_names": m.input_names, "A": m.A.tolist(), "B": m.B.tolist()}
-
-        return {
-            "trim": self.trim.to_dict(),
-            "full": lin(self.full),
-            "full_euler": lin(self.full_euler),
-            "longitudinal": lin(self.longitudinal),
-            "lateral": lin(self.lateral),
-            "modes": [m.to_dict() for m in self.modes],
-            "transfer_functions": self.transfer_functions.to_dict() if self.transfer_functions else None,
-        }
+        """The analysis as ``uavdyn linearize --json`` writes it (matrices as lists of rows): the
+        same record (uavdyn/analysis/records.hpp), converted by the same function as every
+        to_dict()."""
+        if self.transfer_functions is None:
+            raise ValueError("LinearAnalysis.to_dict: no transfer_functions (make it with linear_analysis)")
+        return _uavdyn._linear_analysis_dict(self.trim, self.full, self.full_euler, self.longitudinal, self.lateral,
+                                             self.modes, self.transfer_functions)
 
 
 def linear_analysis(trim: TrimResult) -> LinearAnalysis:

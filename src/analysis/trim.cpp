@@ -63,8 +63,8 @@ void validate(const TrimSpec& spec) {
   if (std::isnan(spec.radius) || spec.radius == 0.0) {
     throw ConfigError(fmt::format("trim: radius_m = {}: must be nonzero (infinite for straight flight)", spec.radius));
   }
-  if (!std::isfinite(spec.altitude) || !std::isfinite(spec.heading)) {
-    throw ConfigError("trim: altitude_m and heading_rad must be finite");
+  if (!std::isfinite(spec.h) || !std::isfinite(spec.yaw)) {
+    throw ConfigError("trim: h_m and yaw_rad must be finite");
   }
 }
 
@@ -262,7 +262,7 @@ TrimResult trim(const Model& model, const TrimSpec& requested, const TrimOptions
   result.state_names = model.state_names();
   result.controls = p.controls;
   result.pitch = p.pitch;
-  result.yaw = spec.heading;
+  result.yaw = spec.yaw;
   Eigen::VectorXd r;
   problem.residual(z, r);
   StateVector xdot(p.state.size());

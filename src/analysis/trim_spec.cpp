@@ -112,16 +112,16 @@ TrimPoint make_trim_point(const Model& model, const TrimSpec& spec, const TrimVa
   const Geodetic& origin = model.environment().earth.origin;
   if (model.environment().earth.kind == EarthKind::flat) {
     ic.position_kind = InitialCondition::Position::ned;
-    ic.p_NoBo_N = Vec3(0.0, 0.0, origin.h - spec.altitude);
+    ic.p_NoBo_N = Vec3(0.0, 0.0, origin.h - spec.h);
   } else {
     ic.position_kind = InitialCondition::Position::geodetic;
-    ic.geodetic = Geodetic{origin.lat, origin.lon, spec.altitude};
+    ic.geodetic = Geodetic{origin.lat, origin.lon, spec.h};
   }
   ic.velocity_kind = InitialCondition::Velocity::air;
   ic.airspeed = Va;
   ic.alpha = alpha;
   ic.beta = beta;
-  ic.euler = EulerAngles{roll, p.pitch, spec.heading};
+  ic.euler = EulerAngles{roll, p.pitch, spec.yaw};
   ic.w_B = p.w_NB_B;
   ic.rates_frame = InitialCondition::RatesFrame::ned;
   p.controls = trim_controls(v);

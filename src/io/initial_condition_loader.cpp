@@ -110,7 +110,7 @@ void read_rates(const Value& value, InitialCondition& ic) {
 
 /// `initial.trim`: Beard & McLain's steady flight above the origin (TrimSpec::steady).
 TrimSpec read_trim(const Value& value) {
-  const MapReader r(value, {"airspeed_mps", "gamma_deg", "radius_m", "h_m", "heading_deg", "hold"});
+  const MapReader r(value, {"airspeed_mps", "gamma_deg", "radius_m", "h_m", "yaw_deg", "hold"});
   const Value airspeed = r.require("airspeed_mps");
   if (!(airspeed.number() > 0.0)) {
     airspeed.fail("must be > 0");
@@ -129,8 +129,8 @@ TrimSpec read_trim(const Value& value) {
   }
   const double gamma = r.find("gamma_deg") ? r.require("gamma_deg").number_in(-90.0, 90.0) * kRadPerDeg : 0.0;
   TrimSpec spec = TrimSpec::steady(airspeed.number(), gamma, radius, hold);
-  spec.altitude = r.number("h_m");
-  spec.heading = r.number_or("heading_deg", 0.0) * kRadPerDeg;
+  spec.h = r.number("h_m");
+  spec.yaw = r.number_or("yaw_deg", 0.0) * kRadPerDeg;
   return spec;
 }
 

@@ -63,6 +63,23 @@ run_cmd "$TMP/out.txt" "$TMP/err.txt" "$UAVDYN" sim "$TMP/dp45_turb.yaml" -o "$T
 expect_rc 1 "turbulence with dp45"
 grep -qE "^error: $TMP/dp45_turb.yaml:[0-9]+: simulation.integrator = dp45: turbulence needs the fixed-step rk4" \
   "$TMP/err.txt" || { cat "$TMP/err.txt" >&2; fail "turbulence with dp45: no file:line"; }
+# An old key of initial.trim names the new one (one spelling: yaw, not heading).
+sed -e 's/yaw_deg: 0/heading_deg: 0/' "$SRC/examples/aerosonde/doublet_in_turbulence.yaml" >"$TMP/old_key.yaml"
+run_cmd "$TMP/out.txt" "$TMP/err.txt" "$UAVDYN" sim "$TMP/old_key.yaml" --no-output
+expect_rc 1 "old key"
+contains "$TMP/err.txt" "unknown key 'heading_deg' in initial.trim (renamed: use 'yaw_deg')" "old key"
+# --settings-json: the resolved settings, without flying.
+run_cmd "$TMP/settings.json" "$TMP/err.txt" "$UAVDYN" sim "$SRC/examples/aerosonde/doublet_in_turbulence.yaml" \
+  --settings-json
+expect_rc 0 "settings json"
+/usr/bin/python3 -c "
+import json, sys
+j = json.load(open(sys.argv[1]))
+t = j['initial']['trim']
+assert list(j)[:3] == ['file', 'vehicle', 'earth'], list(j)
+assert t['h_m'] == 300 and t['yaw_rad'] == 0 and t['radius_m'] is None and t['held']['airspeed_mps'] == 25, t
+assert j['turbulence'] is True and j['simulation']['integrator'] in ('rk4', 'dp45'), j
+" "$TMP/settings.json" || { cat "$TMP/settings.json" >&2; fail "settings json"; }
 # No output named at all.
 run_cmd "$TMP/out.txt" "$TMP/err.txt" "$UAVDYN" sim "$base"
 expect_rc 2 "no output"

@@ -12,7 +12,7 @@ turbulence:
   model: dryden
   severity: moderate
 initial:
-  trim: {airspeed_mps: 25, h_m: 300, heading_deg: 0}
+  trim: {airspeed_mps: 25, h_m: 300, yaw_deg: 0}
 controls:
   events:
     - {type: doublet, channel: elevator, start_s: 5, duration_s: 2, amplitude_deg: 2}

@@ -18,7 +18,7 @@ gust:
   - {start_time_s: 5, length_m: [40, 40, 60], amplitude_mps: [2, 0, 3], shape: full_cycle}
   - {start_time_s: 9, length_m: 60, amplitude_mps: [0, 0, -3]}
 initial:
-  trim: {airspeed_mps: 15, h_m: 400, gamma_deg: 2, radius_m: -150, heading_deg: 30, hold: roll}
+  trim: {airspeed_mps: 15, h_m: 400, gamma_deg: 2, radius_m: -150, yaw_deg: 30, hold: roll}
 controls:
   throttle: 0.1
   events:

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Trim: the steady flight of Beard & McLain (airspeed, flight-path angle and turn radius, at a
-/// heading and a height), solved as one nonlinear system for all the unknowns at once with
+/// yaw and a height), solved as one nonlinear system for all the unknowns at once with
 /// Levenberg-Marquardt. Custom trims choose which variables are free and which are held.
 /// docs/models.md, "Trim".
 ///
@@ -24,7 +24,7 @@ enum class TrimVariable : int {
   gamma,     ///< air-mass-relative flight-path angle (rad), positive climbing
   alpha,     ///< angle of attack (rad)
   beta,      ///< sideslip (rad)
-  roll,      ///< bank angle phi (rad)
+  roll,      ///< bank (roll) angle of R_NB (rad)
   elevator,  ///< command (rad)
   aileron,   ///< command (rad)
   rudder,    ///< command (rad)
@@ -54,10 +54,12 @@ struct TrimSpec {
   /// Turn radius (m) relative to the air mass: > 0 turns right, < 0 left, infinite for straight
   /// flight. |radius| must exceed the airspeed's turn limit (it is checked by the solution).
   double radius = std::numeric_limits<double>::infinity();
-  /// Height of Bo above the ellipsoid (m) (flat Earth: the origin's height minus the down position).
-  double altitude = 100.0;
-  /// Yaw psi (rad) relative to the local NED.
-  double heading = 0.0;
+  /// Height h of Bo above the ellipsoid (m) (flat Earth: the origin's height minus the down
+  /// position); `h_m` at the boundaries.
+  double h = 100.0;
+  /// Yaw (rad), the Euler angle of R_NB relative to the local NED (not the course); `yaw_rad` at
+  /// the boundaries.
+  double yaw = 0.0;
 
   /// Beard & McLain's trim: airspeed (m/s), gamma (rad) and radius (m) held; alpha, the free one
   /// of roll and sideslip (see TrimHold), elevator, aileron, rudder and throttle free; flaps held at 0.
@@ -88,8 +90,8 @@ struct TrimResult {
   std::vector<std::string> state_names;
   Controls controls;                    ///< the trimmed commands
   std::array<double, kTrimVariableCount> variables{};  ///< every trim variable at the solution
-  double pitch = 0.0;                   ///< theta (rad)
-  double yaw = 0.0;                     ///< psi (rad)
+  double pitch = 0.0;                   ///< pitch angle of R_NB (rad)
+  double yaw = 0.0;                     ///< yaw angle of R_NB (rad), the spec's yaw
   /// The residuals: the 6 accelerations, then the derivatives of the extra states (actuators,
   /// turbulence filters, rotor speeds; not the discrete gusts' distances, which grow like a
   /// position). The extra states are settled, so theirs are 0 unless a component cannot settle.

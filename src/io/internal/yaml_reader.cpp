@@ -13,6 +13,7 @@
 
 #include "io/internal/suggest.hpp"
 #include "uavdyn/core/printable.hpp"
+#include "uavdyn/core/renamed_name.hpp"
 #include "uavdyn/io/input_file.hpp"
 
 namespace uavdyn::io_detail {
@@ -287,8 +288,10 @@ MapReader::MapReader(const Value& value, std::initializer_list<std::string_view>
     if (std::find(allowed_.begin(), allowed_.end(), name) == allowed_.end()) {
       const std::optional<std::string> guess = find_closest_key(name, allowed_);
       std::string message = fmt::format("unknown key '{}' {}", printable(name), where);
-      message += guess ? fmt::format(" (did you mean '{}'?)", *guess)
-                       : fmt::format(" (allowed: {})", fmt::join(allowed_, ", "));
+      const std::string renamed = renamed_hint(name, allowed_);
+      message += !renamed.empty() ? renamed
+                 : guess         ? fmt::format(" (did you mean '{}'?)", *guess)
+                                 : fmt::format(" (allowed: {})", fmt::join(allowed_, ", "));
       throw_config_error(file(), line, message);
     }
     if (const Entry* first = find_entry(name)) {

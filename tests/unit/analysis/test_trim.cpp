@@ -1,4 +1,4 @@
-// Trim: the spec, the geometry of the trim state, invariants of the solutions (symmetry, heading,
+// Trim: the spec, the geometry of the trim state, invariants of the solutions (symmetry, yaw,
 // wind, custom trims agreeing with the steady one) and the failures in words.
 #include <gtest/gtest.h>
 
@@ -56,15 +56,15 @@ TEST(TrimSpec, WrongNumberOfFreeVariablesIsAConfigError) {
 }
 
 // The state of given trim variables has them: airspeed, alpha and beta relative to the air mass
-// (with wind), the flight-path angle, the bank and heading, and the turn rate Va cos(gamma) / R
+// (with wind), the flight-path angle, the bank and yaw, and the turn rate Va cos(gamma) / R
 // about the local down axis.
 TEST(TrimState, HasTheRequestedFlightCondition) {
   FlightSetup setup = test::book_setup();
   setup.wind_N = Vec3(3.0, -4.0, 0.5);
   const Model m = test::book_model("aerosonde", setup);
   TrimSpec spec = TrimSpec::steady(22.0, 0.08, -120.0);
-  spec.heading = 0.7;
-  spec.altitude = 250.0;
+  spec.yaw = 0.7;
+  spec.h = 250.0;
   auto v = spec.value;
   v[static_cast<int>(TrimVariable::alpha)] = 0.06;
   v[static_cast<int>(TrimVariable::beta)] = 0.02;
@@ -106,10 +106,10 @@ TEST(Trim, SymmetricAirframeTrimsWithoutLateralControls) {
   EXPECT_EQ(r.residual.size(), r.residual_names.size());
 }
 
-// Over a flat Earth with constant air and gravity the trim does not depend on the heading, and
+// Over a flat Earth with constant air and gravity the trim does not depend on the yaw, and
 // with a uniform steady wind the air-relative solution is the calm one (the trim is relative to
 // the air mass), straight and turning.
-TEST(Trim, HeadingAndWindDoNotChangeTheAirRelativeTrim) {
+TEST(Trim, YawAndWindDoNotChangeTheAirRelativeTrim) {
   const Model calm = test::book_model("aerosonde");
   FlightSetup windy_setup = test::book_setup();
   windy_setup.wind_N = Vec3(-6.0, 4.0, 0.0);
@@ -117,7 +117,7 @@ TEST(Trim, HeadingAndWindDoNotChangeTheAirRelativeTrim) {
   for (double radius : {kInf, 200.0}) {
     const TrimResult base = trim_ok(calm, TrimSpec::steady(25.0, 0.05, radius));
     TrimSpec turned = TrimSpec::steady(25.0, 0.05, radius);
-    turned.heading = 2.0;
+    turned.yaw = 2.0;
     for (const TrimResult& r : {trim_ok(calm, turned), trim_ok(windy, turned)}) {
       for (int i = 0; i < kTrimVariableCount; ++i) {
         EXPECT_NEAR(r.variables[i], base.variables[i], 1e-9) << trim_variable_name(static_cast<TrimVariable>(i));
@@ -168,7 +168,7 @@ TEST(Trim, WorksOverTheRotatingEarth) {
   const Model m = test::book_model("aerosonde", setup);
   for (double radius : {kInf, 150.0}) {
     TrimSpec spec = TrimSpec::steady(25.0, 0.0, radius);
-    spec.heading = 1.0;
+    spec.yaw = 1.0;
     const TrimResult r = trim_ok(m, spec);
     const FlightCondition fc = m.calc_flight_condition(0.0, r.state, r.controls);
     EXPECT_NEAR(fc.air.airspeed, 25.0, 1e-9);
@@ -248,14 +248,14 @@ TEST(TrimFailure, OutsideTheAtmospheresRangeIsNoTrim) {
   us1976.gravity = test::kBookGravity;
   const Model m = test::book_model("aerosonde", us1976);
   TrimSpec inside = TrimSpec::steady(25.0);
-  inside.altitude = -4000.0;
+  inside.h = -4000.0;
   EXPECT_TRUE(trim(m, inside).converged);
   TrimSpec below = inside;
-  below.altitude = -6000.0;
+  below.h = -6000.0;
   const TrimResult r = trim(m, below);
   EXPECT_FALSE(r.converged);
   EXPECT_EQ(r.message.rfind("h = -6000.0 m is outside the atmosphere model's valid range", 0), 0U) << r.message;
-  below.altitude = 90000.0;
+  below.h = 90000.0;
   EXPECT_FALSE(trim(m, below).converged);
 }
 

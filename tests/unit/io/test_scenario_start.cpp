@@ -29,15 +29,15 @@ std::string scenario_text(const std::string& initial) {
 
 TEST(ScenarioStart, FromATrim) {
   const Scenario s = load_scenario_from_string(
-      scenario_text("  trim: {airspeed_mps: 22, gamma_deg: 2, radius_m: -300, h_m: 150, heading_deg: 30}\n"), "t.yaml");
+      scenario_text("  trim: {airspeed_mps: 22, gamma_deg: 2, radius_m: -300, h_m: 150, yaw_deg: 30}\n"), "t.yaml");
   ASSERT_TRUE(s.initial_trim.has_value());
   const Model m = build_model(s);
   const ScenarioStart start = make_scenario_start(s, m);
   ASSERT_TRUE(start.trim.has_value());
   // The same trim, solved directly.
   TrimSpec spec = TrimSpec::steady(22.0, 2.0 / kDegPerRad, -300.0);
-  spec.altitude = 150.0;
-  spec.heading = 30.0 / kDegPerRad;
+  spec.h = 150.0;
+  spec.yaw = 30.0 / kDegPerRad;
   const TrimResult direct = trim(m, spec);
   ASSERT_TRUE(direct.converged) << direct.message;
   EXPECT_EQ(start.state, direct.state);

@@ -1,0 +1,27 @@
+#pragma once
+/// @file
+/// The old spellings of renamed quantities, so that every front end (the configuration loaders,
+/// the command line, Python) refuses an old name by naming the new one. uavdyn spells each
+/// quantity one way (CONVENTIONS, "Units"; issue #12): the Euler angles of R_NB are roll, pitch
+/// and yaw (not phi, theta, psi), the height above the ellipsoid is h (not altitude), and the
+/// yaw of a trim is yaw (not heading, which was its old name; the course is `course`).
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace uavdyn {
+
+/// The new name of `name` when `name` is an old spelling and its new spelling is one of
+/// `candidates`: the first word of the name (after any leading dashes, up to the first '_' or
+/// '-') renamed by the table altitude -> h, heading -> yaw, phi -> roll, theta -> pitch,
+/// psi -> yaw, the rest kept as it is: "altitude_m" -> "h_m", "--altitude-m" -> "--h-m",
+/// "heading_deg" -> "yaw_deg", "phi_rad" -> "roll_rad". Nothing otherwise.
+std::optional<std::string> find_renamed_name(std::string_view name, const std::vector<std::string>& candidates);
+
+/// " (renamed: use 'NEW')" for a renamed name (find_renamed_name), else "": the clause that every
+/// refusal of an old spelling appends.
+std::string renamed_hint(std::string_view name, const std::vector<std::string>& candidates);
+
+}  // namespace uavdyn
