@@ -88,7 +88,8 @@ void register_linearize_command(CLI::App& app) {
     print_linear(stdout, "full model (quaternion form)", full);
     print_modes(stdout, modes);
     std::printf("\n== transfer-function coefficients (Beard & McLain ch. 5) ==\n");
-    for (const auto& [name, value] : to_record(tf).fields()) {
+    const Record coefficients = to_record(tf);  // kept: fields() refers into it
+    for (const auto& [name, value] : coefficients.fields()) {
       std::printf("  %-9s % .8g\n", name.c_str(), value.get<double>());
     }
     return 0;

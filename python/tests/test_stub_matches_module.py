@@ -133,6 +133,10 @@ def stub_problems(stub_source: str, module: ModuleType) -> list[str]:
         if got is None:
             return
         want = stub_parameters(stub, method)
+        # pybind11 names an argument without py::arg "arg0", "arg1", ...: positional only, its
+        # name is not part of the interface, so any name in the stub will do.
+        got = ([w if re.fullmatch(r"arg\d+", g) and i < len(want[0]) else g for i, (g, w) in
+                enumerate(zip(got[0], want[0] + [""] * len(got[0])))], got[1])
         if got != want:
             problems.append(f"{where}: the module has parameters {got[0]} and keyword-only {got[1]}, "
                             f"the stub {want[0]} and keyword-only {want[1]}")
@@ -167,6 +171,8 @@ def class_problems(name: str, cls: type, stub: StubClass, compare) -> list[str]:
         where = f"{name}.{member}"
         if member.startswith("__") and member not in DECLARED_DUNDERS:
             continue
+        if type(value).__name__ == "wrapper_descriptor":
+            continue  # a slot pybind11 fills itself (__init__ of a class without py::init: no constructor)
         if member.startswith("__") and member == "__init__" and "__init__" not in stub.methods:
             problems.append(f"{where}: in the module, not in the stub")
             continue
