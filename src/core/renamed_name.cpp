@@ -18,9 +18,26 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 5> kRenamedW
     {"psi", "yaw"},
 }};
 
+/// Old whole name -> new name: the aerodynamic coefficients of the constant and table models,
+/// which now share the Beard & McLain model's names (C_L_q, not CLq).
+constexpr std::array<std::pair<std::string_view, std::string_view>, 15> kRenamedNames{{
+    {"CD", "C_D"},     {"CY", "C_Y"},     {"CL", "C_L"},     {"Cl", "C_ell"},     {"Cm", "C_m"},
+    {"Cn", "C_n"},     {"CDq", "C_D_q"},  {"CYp", "C_Y_p"},  {"CYr", "C_Y_r"},    {"CLq", "C_L_q"},
+    {"Clp", "C_ell_p"}, {"Clr", "C_ell_r"}, {"Cmq", "C_m_q"}, {"Cnp", "C_n_p"},    {"Cnr", "C_n_r"},
+}};
+
+bool is_candidate(const std::vector<std::string>& candidates, const std::string& name) {
+  return std::find(candidates.begin(), candidates.end(), name) != candidates.end();
+}
+
 }  // namespace
 
 std::optional<std::string> find_renamed_name(std::string_view name, const std::vector<std::string>& candidates) {
+  for (const auto& [old_name, new_name] : kRenamedNames) {
+    if (name == old_name && is_candidate(candidates, std::string(new_name))) {
+      return std::string(new_name);
+    }
+  }
   const std::size_t start = name.find_first_not_of('-');
   if (start == std::string_view::npos) {
     return std::nullopt;
@@ -30,12 +47,22 @@ std::optional<std::string> find_renamed_name(std::string_view name, const std::v
   for (const auto& [old_word, new_word] : kRenamedWords) {
     if (word == old_word) {
       std::string renamed = std::string(name.substr(0, start)) + std::string(new_word) + std::string(name.substr(end));
-      if (std::find(candidates.begin(), candidates.end(), renamed) != candidates.end()) {
+      if (is_candidate(candidates, renamed)) {
         return renamed;
       }
     }
   }
   return std::nullopt;
+}
+
+std::vector<std::string> find_old_names(const std::vector<std::string>& candidates) {
+  std::vector<std::string> old_names;
+  for (const auto& [old_name, new_name] : kRenamedNames) {
+    if (is_candidate(candidates, std::string(new_name))) {
+      old_names.emplace_back(old_name);
+    }
+  }
+  return old_names;
 }
 
 std::string renamed_hint(std::string_view name, const std::vector<std::string>& candidates) {

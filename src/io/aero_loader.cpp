@@ -31,13 +31,6 @@ constexpr std::string_view kBeardMcLainOnly[] = {
     "C_ell_0",     "C_ell_beta", "C_ell_delta_a", "C_ell_delta_r", "C_n_0",     "C_n_beta",    "C_n_delta_a",
     "C_n_delta_r", "M",          "alpha0_deg",    "alpha0_rad",    "e_oswald",  "drag_model"};
 
-// The keys of the constant and table models before they took the Beard & McLain names (issue #12):
-// refused with the new name, the one place that maps old to new.
-constexpr RenamedKey kRenamedKeys[] = {{"CD", "C_D"},    {"CY", "C_Y"},    {"CL", "C_L"},      {"Cl", "C_ell"},
-                                       {"Cm", "C_m"},    {"Cn", "C_n"},    {"CDq", "C_D_q"},   {"CYp", "C_Y_p"},
-                                       {"CYr", "C_Y_r"}, {"CLq", "C_L_q"}, {"Clp", "C_ell_p"}, {"Clr", "C_ell_r"},
-                                       {"Cmq", "C_m_q"}, {"Cnp", "C_n_p"}, {"Cnr", "C_n_r"}};
-
 template <std::size_t N>
 void forbid_all(const MapReader& r, const std::string_view (&keys)[N], std::string_view reason) {
   for (std::string_view k : keys) {
@@ -298,8 +291,7 @@ AeroParams read_aerodynamics(const Value& value) {
                      "C_L_0", "C_L_alpha", "C_L_delta_e", "C_D_0", "C_D_alpha", "C_D_p", "C_D_delta_e", "C_m_0",
                      "C_m_alpha", "C_m_delta_e", "C_Y_0", "C_Y_beta", "C_Y_delta_a", "C_Y_delta_r", "C_ell_0",
                      "C_ell_beta", "C_ell_delta_a", "C_ell_delta_r", "C_n_0", "C_n_beta", "C_n_delta_a", "C_n_delta_r",
-                     "M", "alpha0_deg", "alpha0_rad", "e_oswald", "drag_model"},
-                    kRenamedKeys);
+                     "M", "alpha0_deg", "alpha0_rad", "e_oswald", "drag_model"});
   const AeroModel model = r.require("model").choice<AeroModel>(
       {{"constant", AeroModel::constant}, {"beard_mclain", AeroModel::beard_mclain}, {"table", AeroModel::table}});
   switch (model) {

@@ -266,25 +266,10 @@ Value make_root_value(const YAML::Node& node, const std::string& file) {
   return Value(node, file, "", node.Mark().is_null() ? 1 : node.Mark().line + 1);
 }
 
-MapReader::MapReader(const Value& value, std::initializer_list<std::string_view> allowed,
-                     std::span<const RenamedKey> renamed)
-    : self_(value) {
+MapReader::MapReader(const Value& value, std::initializer_list<std::string_view> allowed) : self_(value) {
   for (std::string_view a : allowed) {
     allowed_.emplace_back(a);
   }
-  // Candidates of the "did you mean": the allowed keys, then the old names (reported as their new one).
-  std::vector<std::string> candidates = allowed_;
-  for (const RenamedKey& r : renamed) {
-    candidates.emplace_back(r.old_key);
-  }
-  const auto new_name_of = [&](std::string_view key) -> std::optional<std::string_view> {
-    for (const RenamedKey& r : renamed) {
-      if (r.old_key == key) {
-        return r.new_key;
-      }
-    }
-    return std::nullopt;
-  };
   if (!self_.is_map()) {
     self_.fail_plain(fmt::format("expected a mapping, got {}", self_.describe()));
   }
@@ -301,18 +286,20 @@ MapReader::MapReader(const Value& value, std::initializer_list<std::string_view>
                                                    printable(name), where));
     }
     if (std::find(allowed_.begin(), allowed_.end(), name) == allowed_.end()) {
-      if (const std::optional<std::string_view> new_name = new_name_of(name)) {
-        throw_config_error(file(), line, fmt::format("{}: renamed (did you mean '{}'?)", child_path(name), *new_name));
+      // The closest allowed key, or the closest old name of one, reported as its new name.
+      std::vector<std::string> candidates = allowed_;
+      for (std::string& old_name : find_old_names(allowed_)) {
+        candidates.push_back(std::move(old_name));
       }
       std::optional<std::string> guess = find_closest_key(name, candidates);
       if (guess) {
-        if (const std::optional<std::string_view> new_name = new_name_of(*guess)) {
-          guess = std::string(*new_name);
+        if (std::optional<std::string> renamed_to = find_renamed_name(*guess, allowed_)) {
+          guess = std::move(renamed_to);
         }
       }
       std::string message = fmt::format("unknown key '{}' {}", printable(name), where);
-      const std::string renamed = renamed_hint(name, allowed_);
-      message += !renamed.empty() ? renamed
+      const std::string renamed_as = renamed_hint(name, allowed_);
+      message += !renamed_as.empty() ? renamed_as
                  : guess         ? fmt::format(" (did you mean '{}'?)", *guess)
                                  : fmt::format(" (allowed: {})", fmt::join(allowed_, ", "));
       throw_config_error(file(), line, message);

@@ -22,7 +22,6 @@
 #include <cstddef>
 #include <initializer_list>
 #include <optional>
-#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -117,21 +116,13 @@ class Value {
   int line_;
 };
 
-/// A key that was renamed: the old name is rejected with a message that names the new one.
-struct RenamedKey {
-  std::string_view old_key;  ///< the name no longer accepted
-  std::string_view new_key;  ///< the allowed name that replaced it
-};
-
 /// A mapping with a fixed set of allowed keys. The constructor rejects keys that are not allowed
 /// (suggesting the closest allowed one), duplicate keys and keys that are not plain words.
 class MapReader {
  public:
-  /// `value` must be a mapping (else "expected a mapping, got ..."). A key of `renamed` fails as
-  /// "<file>:<line>: <path>.<old>: renamed (did you mean '<new>'?)"; an unknown key close to an
-  /// old name is pointed to that name's new key.
-  MapReader(const Value& value, std::initializer_list<std::string_view> allowed,
-            std::span<const RenamedKey> renamed = {});
+  /// `value` must be a mapping (else "expected a mapping, got ..."). An old spelling of an allowed
+  /// key (core/renamed_name.hpp) fails as "unknown key 'CLq' in aerodynamics (renamed: use 'C_L_q')".
+  MapReader(const Value& value, std::initializer_list<std::string_view> allowed);
 
   const Value& self() const { return self_; }
   const std::string& file() const { return self_.file(); }

@@ -860,13 +860,14 @@ TEST(AirframeErrors, OldAeroKeysAreRefusedWithTheirNewName) {
     SCOPED_TRACE(old_key);
     const std::string line = std::string("  ") + old_key + ": 0.1\n";
     const std::string at = std::string("  ") + old_key + ": 0.1";
-    const std::string rest = std::string("aerodynamics.") + old_key + ": renamed (did you mean '" + new_key + "'?)";
+    const std::string rest =
+        std::string("unknown key '") + old_key + "' in aerodynamics (renamed: use '" + new_key + "')";
     expect_error(constant + line, at, rest);
     expect_error(with(kGood, "  C_L_0: 0.2\n", "  C_L_0: 0.2\n" + line), at, rest);           // beard_mclain
     expect_error(with(kBase + kTable, "  C_L_q: 4.0\n", "  C_L_q: 4.0\n" + line), at, rest);  // table
   }
   // A table given under its old name is refused at its key, before its contents are read.
-  expect_error(with(kBase + kTable, "  C_m:\n", "  Cm:\n"), "  Cm:", "aerodynamics.Cm: renamed (did you mean 'C_m'?)");
+  expect_error(with(kBase + kTable, "  C_m:\n", "  Cm:\n"), "  Cm:", "unknown key 'Cm' in aerodynamics (renamed: use 'C_m')");
   // A misspelling of an old name is pointed to the new name.
   expect_error(constant + "  Clpp: -1\n", "Clpp", "unknown key 'Clpp' in aerodynamics (did you mean 'C_ell_p'?)");
 }

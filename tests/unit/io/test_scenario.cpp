@@ -516,7 +516,7 @@ TEST(ScenarioErrors, MisspeltKeyIsNotIgnored) {
              "unknown key 'cd' in vehicle.aerodynamics (did you mean 'C_D'?)");
   // The old name itself (renamed keys: tests/unit/io/test_airframes.cpp).
   expect_bad("{model: constant, C_D: 0.05}", "{model: constant, CD: 0.05}", "CD: 0.05",
-             "vehicle.aerodynamics.CD: renamed (did you mean 'C_D'?)");
+             "unknown key 'CD' in vehicle.aerodynamics (renamed: use 'C_D')");
 }
 
 TEST(ScenarioErrors, UnknownKeyWithNothingCloseListsTheAllowedKeys) {
