@@ -124,13 +124,24 @@ Deflections ControlSystem::calc_deflections(const StateVector& x, const Controls
 }
 
 void ControlSystem::calc_state_derivative(const StateVector& x, const Controls& u, StateVector& xdot) const {
-  const std::array<double, kMaxSurfaces> s = mix(u);  // the limited commands
-  for (size_t i = 0; i < kMaxSurfaces; ++i) {         // a fixed count: unrolled, s stays in registers
+  if (state_count_ > 0) {
+    Deflections unused;
+    calc_deflections_and_rates(x, u, unused, xdot);
+  }
+}
+
+void ControlSystem::calc_deflections_and_rates(const StateVector& x, const Controls& u, Deflections& d,
+                                               StateVector& xdot) const {
+  std::array<double, kMaxSurfaces> s = mix(u);  // the limited commands, then the deflections
+  for (size_t i = 0; i < kMaxSurfaces; ++i) {   // a fixed count: unrolled, s stays in registers
     const int k = state_index_[i];
     if (k >= 0) {
-      xdot[state_offset() + k] = actuator_rate(i, s[i], x[state_offset() + k]);
+      const double delta = x[state_offset() + k];
+      xdot[state_offset() + k] = actuator_rate(i, s[i], delta);
+      s[i] = delta;
     }
   }
+  d = demix(s);
 }
 
 void ControlSystem::calc_state_derivative(const FlightCondition& fc, const Controls& u, const StateVector& x,

@@ -49,10 +49,12 @@ Model::Model(const RigidBody& body, const Environment& env, std::vector<std::uni
     blocks_.push_back(b.get());
   }
   // A block is laid out by the Model (mutable here only), read-only afterwards.
+  // The actuators and the turbulence write their rates with the flight condition, which reads
+  // them (fill_flight_condition); every other block with states after the forces.
   const auto lay_out = [this](StateBlock& b) {
     b.set_state_offset(state_count_);
     state_count_ += b.state_count();
-    if (b.state_count() > 0) {
+    if (b.state_count() > 0 && &b != controls_.get() && &b != turbulence_.get()) {
       rate_blocks_.push_back(&b);
     }
   };
@@ -111,15 +113,21 @@ std::vector<std::string> Model::state_names() const {
 FlightCondition Model::calc_flight_condition(double t, const StateVector& x, const Controls& u,
                                              FlightConditionDetail detail) const {
   FlightCondition fc;
-  fill_flight_condition(t, x, u, detail, fc);
+  fill_flight_condition(t, x, u, detail, fc, nullptr, nullptr);
   return fc;
 }
 
 UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x, const Controls& u,
-                                                 FlightConditionDetail detail, FlightCondition& fc) const {
+                                                 FlightConditionDetail detail, FlightCondition& fc,
+                                                 const StepInputs* in, StateVector* xdot) const {
   const bool rigid_body_only = detail == FlightConditionDetail::rigid_body;
   if (rigid_body_only) {
     fc = FlightCondition{};  // what the detail leaves out at its defaults (a bare body: cheap)
+    if (xdot != nullptr) {
+      controls_->calc_state_derivative(x, u, *xdot);
+    }
+  } else if (xdot != nullptr) {
+    controls_->calc_deflections_and_rates(x, u, fc.deflections, *xdot);
   } else {
     fc.deflections = controls_->calc_deflections(x, u);
   }
@@ -191,7 +199,7 @@ UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x,
   }
   fc.mean_airspeed = fc.v_AB_B.norm();
   if (turbulence_) {
-    fc.gust = turbulence_->calc_gust(x);
+    fc.gust = xdot != nullptr ? turbulence_->calc_gust_and_rates(fc, x, *in, *xdot) : turbulence_->calc_gust(x);
     fc.v_AB_B -= fc.gust.v_B;
     fc.w_AB_B -= fc.gust.w_B;
   } else {
@@ -231,7 +239,7 @@ void Model::calc_derivative(double t, const StateVector& x, const Controls& u, c
     return;
   }
   FlightCondition& fc = data->fc_;
-  fill_flight_condition(t, x, u, derivative_detail_, fc);
+  fill_flight_condition(t, x, u, derivative_detail_, fc, &in, &xdot);
   const Wrench w = calc_total_wrench(fc, u, x);
   RigidBodyInputs rb;
   rb.F_Bo_B = w.F_B;

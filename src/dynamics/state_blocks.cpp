@@ -8,14 +8,18 @@ namespace uavdyn {
 void TurbulenceBlock::calc_state_derivative(const FlightCondition& fc, const Controls& u, const StateVector& x,
                                             const StepInputs& in, StateVector& xdot) const {
   (void)u;
+  calc_gust_and_rates(fc, x, in, xdot);
+}
+
+Gust TurbulenceBlock::calc_gust_and_rates(const FlightCondition& fc, const StateVector& x, const StepInputs& in,
+                                          StateVector& xdot) const {
   // Shaped with the mean airspeed, never with one that already contains the gust.
   const double* x_turb = x.data() + state_offset();
   double* xdot_turb = xdot.data() + state_offset();
   if (in.coefficients_held) {
-    model_.calc_state_derivative(x_turb, in.turbulence_noise, in.turbulence_coefficients, xdot_turb);
-  } else {
-    model_.calc_state_derivative(x_turb, in.turbulence_noise, calc_coefficients(fc), xdot_turb);
+    return model_.calc_gust_and_state_derivative(x_turb, in.turbulence_noise, in.turbulence_coefficients, xdot_turb);
   }
+  return model_.calc_gust_and_state_derivative(x_turb, in.turbulence_noise, calc_coefficients(fc), xdot_turb);
 }
 
 std::vector<std::string> GustBlock::state_names() const {

@@ -282,9 +282,11 @@ Gust TurbulenceModel::calc_gust(const double* x_turb, double /*V_mean*/, double 
   return make_gust(x_turb, calc_outputs(x_turb));
 }
 
-void TurbulenceModel::calc_state_derivative(const double* x_turb, const std::array<double, 6>& noise,
-                                            const TurbulenceCoefficients& k, double* xdot_turb) const {
-  calc_rates(x_turb, calc_outputs(x_turb), noise, k, xdot_turb);
+Gust TurbulenceModel::calc_gust_and_state_derivative(const double* x_turb, const std::array<double, 6>& noise,
+                                                     const TurbulenceCoefficients& k, double* xdot_turb) const {
+  const std::array<double, 3> y = calc_outputs(x_turb);
+  calc_rates(x_turb, y, noise, k, xdot_turb);
+  return make_gust(x_turb, y);
 }
 
 TurbulenceStateSpace TurbulenceModel::calc_state_space(double V_mean, double h) const {

@@ -71,6 +71,9 @@ class ControlSystem final : public StateBlock {
   Deflections calc_deflections(const StateVector& x, const Controls& u) const;
   /// Actuator rates into xdot.
   void calc_state_derivative(const StateVector& x, const Controls& u, StateVector& xdot) const;
+  /// Both at once, with the commands mixed once: the effective deflections into d, and the
+  /// actuator rates into xdot (the derivative evaluation's form; equal to the two calls).
+  void calc_deflections_and_rates(const StateVector& x, const Controls& u, Deflections& d, StateVector& xdot) const;
   /// The block's form of the actuator rates (reads only x and u).
   void calc_state_derivative(const FlightCondition& fc, const Controls& u, const StateVector& x,
                              const StepInputs& in, StateVector& xdot) const override;

@@ -149,13 +149,18 @@ class Model {
   std::vector<std::unique_ptr<ForceComponent>> components_;
   std::vector<std::unique_ptr<StateBlock>> extra_blocks_;
   std::vector<const StateBlock*> blocks_;       // all, in layout order
-  std::vector<const StateBlock*> rate_blocks_;  // those with states, in layout order
+  // Those with states whose rates follow the forces, in layout order (all but the actuators and
+  // the turbulence, which fill_flight_condition evaluates with their rates).
+  std::vector<const StateBlock*> rate_blocks_;
   LocalNed ned_;
   int state_count_ = StateIndex::kRigidBodyCount;
   /// calc_flight_condition into fc, writing every field (fc may hold an earlier evaluation's
-  /// values).
+  /// values). With `in` and `xdot` (the derivative), it also writes the rates of the blocks that
+  /// the flight condition reads, the actuators and the turbulence filters, which share the mixed
+  /// commands and the filter outputs with the deflections and the gust; both null for the flight
+  /// condition alone.
   void fill_flight_condition(double t, const StateVector& x, const Controls& u, FlightConditionDetail detail,
-                             FlightCondition& fc) const;
+                             FlightCondition& fc, const StepInputs* in, StateVector* xdot) const;
 
   // Flat-Earth mapping of north/east to latitude/longitude at No (docs/models.md), and its inverse.
   double north_per_lat_ = 1.0;

@@ -40,6 +40,12 @@ class TurbulenceBlock final : public StateBlock {
     return model_.calc_gust(x.data() + state_offset(), 0.0, 0.0);  // the output reads neither V nor h
   }
 
+  /// The gust and, into xdot, the filters' rates in one pass (the derivative's form, in which the
+  /// flight condition reads the gust; equal to calc_gust and calc_state_derivative). fc must hold
+  /// the evaluation's mean airspeed and height (its gust is not read).
+  Gust calc_gust_and_rates(const FlightCondition& fc, const StateVector& x, const StepInputs& in,
+                           StateVector& xdot) const;
+
   const TurbulenceModel& model() const { return model_; }
 
  private:

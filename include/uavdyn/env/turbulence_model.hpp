@@ -112,10 +112,11 @@ class TurbulenceModel {
   /// for forms that need them.
   Gust calc_gust(const double* x_turb, double V_mean, double h) const;
 
-  /// calc_state_derivative with the coefficients given: those held over a fixed step
-  /// (StepInputs), or calc_coefficients(V_mean, h), which gives the form above. No allocation.
-  void calc_state_derivative(const double* x_turb, const std::array<double, 6>& noise,
-                             const TurbulenceCoefficients& k, double* xdot_turb) const;
+  /// calc_gust and calc_state_derivative in one pass over the states, with the coefficients given:
+  /// those held over a fixed step (StepInputs), or calc_coefficients(V_mean, h), which gives the
+  /// results of the two calls. No allocation.
+  Gust calc_gust_and_state_derivative(const double* x_turb, const std::array<double, 6>& noise,
+                                      const TurbulenceCoefficients& k, double* xdot_turb) const;
 
   /// Scale lengths (8785C convention) and intensities the filters use at height h (m).
   TurbulenceScales calc_scales(double h) const;

@@ -125,7 +125,7 @@ TEST(ControlSystem, InitialStatesAreSettled) {
   EXPECT_EQ(xd[14], 0.0);
 }
 
-TEST(ControlSystem, ElevonDeflectionsAndLaggedRatesThroughTheBlockInterface) {
+TEST(ControlSystem, ElevonDeflectionsAndLaggedRatesThroughTheBlockInterfaceAndInOnePass) {
   // Elevons with lags (right 0.02 s, left 0.04 s with a 5 rad/s limit) and a lagged throttle (0.1 s).
   ControlSystemParams p;
   p.mixer = MixerKind::elevon;
@@ -147,6 +147,16 @@ TEST(ControlSystem, ElevonDeflectionsAndLaggedRatesThroughTheBlockInterface) {
   EXPECT_NEAR(d.elevator, 0.025, kExact);  // (right + left) / 2
   EXPECT_NEAR(d.aileron, -0.075, kExact);  // (left - right) / 2
   EXPECT_EQ(d.throttle, 0.3);
+  // The derivative's one-pass form gives the same rates and deflections.
+  Deflections d1;
+  StateVector xd1 = StateVector::Constant(16, -7.0);
+  cs.calc_deflections_and_rates(x, u, d1, xd1);
+  EXPECT_EQ(xd1, xd);
+  EXPECT_EQ(d1.elevator, d.elevator);
+  EXPECT_EQ(d1.aileron, d.aileron);
+  EXPECT_EQ(d1.rudder, d.rudder);
+  EXPECT_EQ(d1.flaps, d.flaps);
+  EXPECT_EQ(d1.throttle, d.throttle);
   EXPECT_EQ(block.trim_rule(), TrimRule::steady);
   EXPECT_EQ(block.state_names(), (std::vector<std::string>{"act_elevon_right_rad", "act_elevon_left_rad", "act_throttle"}));
 }
