@@ -42,3 +42,11 @@ uavdyn_add_test_dir(test_reference ${CMAKE_CURRENT_SOURCE_DIR}/reference ${extra
 
 add_subdirectory(cli)
 add_subdirectory(consumer)
+
+# The layering of the library (docs/architecture.md): an upward include fails, and the check itself
+# is shown to catch one.
+add_test(NAME layering.NoUpwardIncludes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py ${PROJECT_SOURCE_DIR})
+add_test(NAME layering.TheCheckCatchesAnUpwardInclude
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py --self-test)
+set_tests_properties(layering.NoUpwardIncludes layering.TheCheckCatchesAnUpwardInclude PROPERTIES LABELS unit)

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "uavdyn/analysis/linearize.hpp"
 #include "uavdyn/analysis/trim.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/dynamics/airspeed_lag_block.hpp"
@@ -52,6 +53,25 @@ TEST(AirspeedLagBlock, TrimsAtTheAirspeedAndAddsItsRateToTheResiduals) {
   ASSERT_TRUE(r.converged) << r.message;
   EXPECT_EQ(r.residual_names.back(), "airspeed_lag_mps_dot");
   EXPECT_NEAR(r.state[m.state_count() - 1], 25.0, 1e-9);  // V_i = Va at the equilibrium
+}
+
+TEST(AirspeedLagBlock, LinearizesToItsPoleAndItsAirspeedInput) {
+  const Model m = aerosonde_with_lag();
+  const TrimResult r = trim(m, level_flight());
+  ASSERT_TRUE(r.converged) << r.message;
+  const LinearModel lm = linearize(m, r.state, r.controls);
+  ASSERT_EQ(lm.state_names.back(), "airspeed_lag_mps");
+  const Eigen::Index i = static_cast<Eigen::Index>(lm.state_names.size()) - 1;
+  // d(V_i')/dV_i = -1/tau; the lag reads nothing else of the block's own states. Central
+  // differences of a linear function are exact to rounding (the step is about 1e-5 relative).
+  EXPECT_NEAR(lm.A(i, i), -1.0 / kTau, 1e-6);
+  // d(V_i')/du_B = (1/tau) dVa/du_B = u_B / (Va tau) in calm air (Va = |v_B|).
+  const auto col = [&](const std::string& name) {
+    const auto it = std::find(lm.state_names.begin(), lm.state_names.end(), name);
+    return static_cast<Eigen::Index>(it - lm.state_names.begin());
+  };
+  const double u_B = r.state[StateIndex::kVelocity];
+  EXPECT_NEAR(lm.A(i, col("u_mps")), u_B / 25.0 / kTau, 1e-6);
 }
 
 TEST(AirspeedLagBlock, FollowsTheFirstOrderStepResponseInASteadyFlight) {
