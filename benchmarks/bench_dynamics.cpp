@@ -144,7 +144,7 @@ void BM_AerosondeRk4Step(benchmark::State& state) {
   const uavdyn::FlightCondition fc0 = model.calc_flight_condition(t, x, u, uavdyn::FlightConditionDetail::dynamics);
   long n = 0;
   for (auto _ : state) {
-    in = model.calc_step_inputs(fc0, noise);  // per step, as the stepping core computes them
+    model.calc_step_inputs(fc0, noise, in);  // per step, as the stepping core computes them
     rk4_step(f, t, x, 0.01, ws);
     normalize_attitude(x);
     benchmark::DoNotOptimize(x.data());

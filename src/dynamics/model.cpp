@@ -251,14 +251,14 @@ void Model::calc_derivative(double t, const StateVector& x, const Controls& u, c
   }
 }
 
-StepInputs Model::calc_step_inputs(const FlightCondition& fc, const std::array<double, 6>& noise) const {
-  StepInputs in;
+void Model::calc_step_inputs(const FlightCondition& fc, const std::array<double, 6>& noise, StepInputs& in) const {
   in.turbulence_noise = noise;
   if (turbulence_) {
     in.turbulence_coefficients = turbulence_->calc_coefficients(fc);
     in.coefficients_held = true;
+  } else {
+    in.coefficients_held = false;
   }
-  return in;
 }
 
 StateVector Model::make_state(const InitialCondition& ic, const Controls& u) const {

@@ -73,7 +73,7 @@ bool StepCore::step(double h, double t_next, const Controls& u) {
   }
   if (model_.has_turbulence()) {
     // Held over the step: the noise drawn for its length, the coefficients of its start (fc_).
-    inputs_ = model_.calc_step_inputs(fc_, noise_.draw(h));
+    model_.calc_step_inputs(fc_, noise_.draw(h), inputs_);
   }
   const auto f = [this, &u](double t, const StateVector& x, StateVector& xdot) {
     model_.calc_derivative(t, x, u, inputs_, xdot, &data_);

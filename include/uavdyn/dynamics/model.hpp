@@ -117,11 +117,12 @@ class Model {
   void calc_derivative(double t, const StateVector& x, const Controls& u, const StepInputs& in, StateVector& xdot,
                        DerivativeData* data = nullptr) const;
 
-  /// The inputs that a fixed step of the turbulence noise `noise` holds, starting at the flight
-  /// condition fc (at least FlightConditionDetail::dynamics): the noise and the filters' coefficients
-  /// of fc's mean airspeed and height above ground (docs/models.md, "Turbulence in the equations of
-  /// motion"). Without turbulence, the noise alone (ignored).
-  StepInputs calc_step_inputs(const FlightCondition& fc, const std::array<double, 6>& noise) const;
+  /// Sets `in` to the inputs that a fixed step with the turbulence noise `noise` holds, starting at
+  /// the flight condition fc (at least FlightConditionDetail::dynamics): the noise and the filters'
+  /// coefficients of fc's mean airspeed and height above ground (docs/models.md, "Turbulence in
+  /// the equations of motion"). Without turbulence, the noise alone (ignored). Written in place:
+  /// the stepping core calls it once per step.
+  void calc_step_inputs(const FlightCondition& fc, const std::array<double, 6>& noise, StepInputs& in) const;
 
   /// True when the environment has continuous turbulence (the simulator then draws noise).
   bool has_turbulence() const { return turbulence_ != nullptr; }

@@ -99,7 +99,8 @@ TEST(TurbulentFlight, TheStepInputsHoldTheCoefficientsOfTheStepsStartAndChangeNo
   const StateVector x = excited(m, 25.0, 300.0);
   StepInputs unheld;
   unheld.turbulence_noise = noise;
-  const StepInputs held = m.calc_step_inputs(m.calc_flight_condition(0.0, x, FlightConditionDetail::dynamics), noise);
+  StepInputs held;
+  m.calc_step_inputs(m.calc_flight_condition(0.0, x, FlightConditionDetail::dynamics), noise, held);
   ASSERT_TRUE(held.coefficients_held);
   EXPECT_EQ(held.turbulence_noise, noise);
   // At the state they were taken from, held and own coefficients give the same derivative.
@@ -120,8 +121,9 @@ TEST(TurbulentFlight, HeldCoefficientsChangeOnlyTheFilterRates) {
   const TurbulenceModel& turb = *m.environment().turbulence;
   const std::array<double, 6> noise = {0.5, -1.0, 2.0, -0.7, 0.3, 0.1};
   // Held at the step's start: 25 m/s, 300 m.
-  const StepInputs held_in =
-      m.calc_step_inputs(m.calc_flight_condition(0.0, excited(m, 25.0, 300.0), FlightConditionDetail::dynamics), noise);
+  StepInputs held_in;
+  m.calc_step_inputs(m.calc_flight_condition(0.0, excited(m, 25.0, 300.0), FlightConditionDetail::dynamics), noise,
+                     held_in);
   StepInputs own_in;
   own_in.turbulence_noise = noise;
   // Later in the step: another speed and height.
