@@ -143,6 +143,41 @@ INSTANTIATE_TEST_SUITE_P(Integrators, BothIntegrators, ::testing::Values(Integra
                            return std::string(p.param == IntegratorKind::rk4 ? "rk4" : "dp45");
                          });
 
+// The RK4 time rule t = t_anchor + n h (sim/step_core.hpp): a run whose output interval is a
+// multiple of the step takes duration / step steps, each state at a whole multiple of the step from
+// the last output, and the output times are exact. Summing h instead (600 s of 0.01 s) falls short
+// of 600 s by rounding and takes one more, tiny, step.
+TEST(Simulator, Rk4TakesDurationOverStepStepsWithOutputOnlyAtTheEnd) {
+  Environment env;
+  FlatGravityParams g;
+  g.g = 1e-6;  // nearly weightless, so that 600 s of flight stay inside the atmosphere
+  env.gravity = FlatGravityModel(g);
+  const Model model(RigidBody(MassProperties{}), env, {});
+  SimSettings s;
+  s.integrator = IntegratorKind::rk4;
+  s.duration = 600.0;
+  s.step = 0.01;
+  s.output_interval = 600.0;
+  s.stop_at_ground = false;
+  Recorded rec;
+  const SimResult r = run(model, launch(model, 1000.0, Vec3(10.0, 0.0, 0.0)), s, rec);
+  EXPECT_EQ(r.reason, StopReason::completed) << r.message;
+  EXPECT_EQ(r.steps, 60000);
+  EXPECT_EQ(r.t_end, 600.0);
+  ASSERT_EQ(rec.t.size(), 2u);
+  EXPECT_EQ(rec.t.back(), 600.0);
+  EXPECT_NEAR(rec.north.back(), 6000.0, 1e-6);  // 10 m/s for 600 s
+  // Output every 0.1 s over 60 s: 10 steps between outputs, 6,000 in all, each sample at k * 0.1.
+  s.duration = 60.0;
+  s.output_interval = 0.1;
+  Recorded every;
+  EXPECT_EQ(run(model, launch(model, 1000.0, Vec3(10.0, 0.0, 0.0)), s, every).steps, 6000);
+  ASSERT_EQ(every.t.size(), 601u);
+  for (std::size_t k = 0; k < every.t.size(); ++k) {
+    EXPECT_EQ(every.t[k], static_cast<double>(k) * 0.1) << k;
+  }
+}
+
 TEST(Simulator, RejectsBadSettings) {
   const Model model = vacuum_model();
   SimSettings s;
