@@ -28,6 +28,16 @@ Model::Model(const RigidBody& body, const Environment& env, std::vector<std::uni
       extra_blocks_(std::move(extra_blocks)),
       ned_(env.earth.origin, env.earth.ellipsoid) {
   env_.validate();
+  for (std::size_t i = 0; i < components_.size(); ++i) {
+    if (!components_[i]) {
+      throw ConfigError(fmt::format("model: component {} is null", i));
+    }
+  }
+  for (std::size_t i = 0; i < extra_blocks_.size(); ++i) {
+    if (!extra_blocks_[i]) {
+      throw ConfigError(fmt::format("model: extra block {} is null", i));
+    }
+  }
   if (env_.turbulence) {
     turbulence_ = std::make_unique<TurbulenceBlock>(*env_.turbulence, env_.terrain_height);
   }

@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include "uavdyn/core/error.hpp"
+
 namespace uavdyn {
 
 const char* to_string(StopReason reason) {
@@ -46,6 +48,13 @@ StepCore::StepCore(const Model& model, const StepCoreSettings& settings)
     : model_(model), settings_(settings), noise_(settings.seed), data_(model.make_data()) {}
 
 void StepCore::reset(const StateVector& x0, double t0, const Controls& u) {
+  if (x0.size() != model_.state_count()) {
+    throw ConfigError(fmt::format("step core: the state has {} entries, the model needs {}", x0.size(),
+                                  model_.state_count()));
+  }
+  if (!std::isfinite(t0)) {
+    throw ConfigError(fmt::format("step core: t0_s = {}: must be finite", t0));
+  }
   x_ = x0;
   x_prev_ = x0;
   t_ = t0;
@@ -70,6 +79,10 @@ void StepCore::stop(StopReason reason, std::string message) { stop_at(reason, t_
 bool StepCore::step(double h, double t_next, const Controls& u) {
   if (stopped_) {
     return false;
+  }
+  if (!(std::isfinite(h) && h > 0.0 && std::isfinite(t_next))) {
+    // A driver's mistake, never a numerical outcome: an error that names the values.
+    throw ConfigError(fmt::format("step core: h = {} s to t = {} s: h must be finite and > 0, t finite", h, t_next));
   }
   if (model_.has_turbulence()) {
     // Held over the step: the noise drawn for its length, the coefficients of its start (fc_).

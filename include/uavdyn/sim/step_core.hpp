@@ -93,14 +93,15 @@ class StepCore {
   StepCore(const Model& model, const StepCoreSettings& settings);
 
   /// Starts at (x0, t0) with the controls u: clears the stop and the step count, restarts the
-  /// noise from the seed and computes the flight condition. x0 is taken as given (the drivers
-  /// check it).
+  /// noise from the seed and computes the flight condition. Throws ConfigError when x0 does not
+  /// have model().state_count() entries or t0 is not finite; its values are taken as given (the
+  /// drivers check them: Stepper::reset, simulate()).
   void reset(const StateVector& x0, double t0, const Controls& u);
 
   /// One RK4 step of length h (s) with the controls u held over it; the new state's time is
   /// t_next (the driver's time rule: t0 + n h, or an output time that the step lands on). Then the
-  /// stop checks. @return false when the run is stopped (by this step or before: then nothing
-  /// happens).
+  /// stop checks. Throws ConfigError unless h is finite and > 0 and t_next finite. @return false
+  /// when the run is stopped (by this step or before: then nothing happens).
   bool step(double h, double t_next, const Controls& u);
 
   /// Ends the run by a driver's own rule (interrupted, out of the atmosphere at the start).
