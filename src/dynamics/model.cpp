@@ -44,42 +44,30 @@ Model::Model(const RigidBody& body, const Environment& env, std::vector<std::uni
   if (!env_.gusts.empty()) {
     gusts_ = std::make_unique<GustBlock>(env_.gusts);
   }
-  // The layout (class doc): actuators, turbulence, gusts, components, extra blocks.
-  blocks_.push_back(controls_.get());
+  // The layout (class doc): actuators, turbulence, gusts, components, extra blocks. A block is laid
+  // out here (its offset set), read-only afterwards.
+  std::vector<StateBlock*> layout = {controls_.get()};
   if (turbulence_) {
-    blocks_.push_back(turbulence_.get());
+    layout.push_back(turbulence_.get());
   }
   if (gusts_) {
-    blocks_.push_back(gusts_.get());
+    layout.push_back(gusts_.get());
   }
   for (const auto& c : components_) {
-    blocks_.push_back(c.get());
+    layout.push_back(c.get());
   }
   for (const auto& b : extra_blocks_) {
-    blocks_.push_back(b.get());
+    layout.push_back(b.get());
   }
-  // A block is laid out by the Model (mutable here only), read-only afterwards.
-  // The actuators and the turbulence write their rates with the flight condition, which reads
-  // them (fill_flight_condition); every other block with states after the forces.
-  const auto lay_out = [this](StateBlock& b) {
-    b.set_state_offset(state_count_);
-    state_count_ += b.state_count();
-    if (b.state_count() > 0 && &b != controls_.get() && &b != turbulence_.get()) {
-      rate_blocks_.push_back(&b);
+  for (StateBlock* b : layout) {
+    b->set_state_offset(state_count_);
+    state_count_ += b->state_count();
+    blocks_.push_back(b);
+    // The actuators and the turbulence write their rates with the flight condition, which reads
+    // them (fill_flight_condition); every other block with states after the forces.
+    if (b->state_count() > 0 && b != controls_.get() && b != turbulence_.get()) {
+      rate_blocks_.push_back(b);
     }
-  };
-  lay_out(*controls_);
-  if (turbulence_) {
-    lay_out(*turbulence_);
-  }
-  if (gusts_) {
-    lay_out(*gusts_);
-  }
-  for (auto& c : components_) {
-    lay_out(*c);
-  }
-  for (auto& b : extra_blocks_) {
-    lay_out(*b);
   }
   if (state_count_ > kMaxStates) {
     // The state vector's storage is inline and fixed (no heap in the step): more states cannot be held.
