@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/dynamics/model.hpp"
 #include "uavdyn/forces/constant_aero.hpp"
 #include "uavdyn/sim/integrators.hpp"

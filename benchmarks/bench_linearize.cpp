@@ -10,6 +10,7 @@
 #include "uavdyn/analysis/linearize.hpp"
 #include "uavdyn/analysis/modes.hpp"
 #include "uavdyn/analysis/transfer_functions.hpp"
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/frames/wind_triangle.hpp"
 #include "uavdyn/io/scenario.hpp"
 #include "uavdyn/io/scenario_text.hpp"

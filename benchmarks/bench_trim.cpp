@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "uavdyn/analysis/trim.hpp"
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/io/flight_setup.hpp"
 
 namespace {

@@ -27,6 +27,7 @@
 #include "uavdyn/analysis/modes.hpp"
 #include "uavdyn/analysis/transfer_functions.hpp"
 #include "uavdyn/analysis/trim.hpp"
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/core/renamed_name.hpp"
 #include "uavdyn/core/validate.hpp"

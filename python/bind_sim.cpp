@@ -14,6 +14,7 @@
 
 #include "bindings.hpp"
 #include "uavdyn/analysis/step_stability.hpp"
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/core/limits.hpp"
 #include "uavdyn/dynamics/validate_controls.hpp"

@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "record_json.hpp"
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/io/csv_log.hpp"
 #include "uavdyn/math/euler.hpp"
 #include "uavdyn/io/scenario.hpp"

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/core/renamed_name.hpp"
 #include "uavdyn/io/flight_setup.hpp"

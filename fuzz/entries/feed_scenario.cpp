@@ -3,6 +3,7 @@
 #include <string>
 
 #include "fuzz_entries.hpp"
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/io/scenario.hpp"
 #include "uavdyn/io/scenario_text.hpp"

@@ -22,7 +22,7 @@ struct Outcome {
 };
 
 /// load_scenario_from_string(input, "fuzz.yaml") (uavdyn/io/scenario_text.hpp), then, when the
-/// scenario loads, build_model (uavdyn/io/scenario.hpp): the vehicle, the environment and the
+/// scenario loads, build_model (uavdyn/assembly/build_model.hpp): the vehicle, the environment and the
 /// assembly of the Model.
 Outcome feed_scenario(std::string_view input);
 

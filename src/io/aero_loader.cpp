@@ -1,4 +1,5 @@
-// The `aerodynamics:` mapping of a vehicle: model constant, beard_mclain or table
+// The `aerodynamics:` mapping of a vehicle: the section's keys, and the readers of its models
+// constant, beard_mclain and table, registered in src/io/component_kinds.cpp
 // (docs/scenario_format.md, "aerodynamics").
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "io/internal/component_kinds.hpp"
 #include "io/internal/sections.hpp"
 #include "uavdyn/core/limits.hpp"
 #include "uavdyn/math/types.hpp"
@@ -15,8 +17,6 @@
 namespace uavdyn::io_detail {
 
 namespace {
-
-enum class AeroModel { constant, beard_mclain, table };
 
 // Keys of each model, in the notation of Beard & McLain (C_<axis>[_<variable>]) for all three
 // (the mapping allows their union; a key of another model is an error that names the models it
@@ -37,6 +37,8 @@ void forbid_all(const MapReader& r, const std::string_view (&keys)[N], std::stri
     r.forbid(k, reason);
   }
 }
+
+}  // namespace
 
 // ------------------------------------------------------------------------------------------------
 // constant
@@ -142,6 +144,8 @@ BeardMcLainAeroParams read_beard_mclain(const MapReader& r) {
 // ------------------------------------------------------------------------------------------------
 // table
 
+namespace {
+
 bool is_angle(AeroVariable v) { return v != AeroVariable::mach; }
 
 /// One axis {variable, breakpoints_deg | breakpoints_rad | breakpoints}.
@@ -246,6 +250,8 @@ std::vector<AeroTableParams> read_tables(const MapReader& r, std::string_view ke
   return out;
 }
 
+}  // namespace
+
 TableAeroParams read_table_aero(const MapReader& r) {
   forbid_all(r, kBeardMcLainOnly, "applies only to model beard_mclain");
   TableAeroParams a;
@@ -274,9 +280,7 @@ TableAeroParams read_table_aero(const MapReader& r) {
   return a;
 }
 
-}  // namespace
-
-AeroParams read_aerodynamics(const Value& value) {
+ComponentConfig read_aerodynamics(const Value& value) {
   const MapReader r(value,
                     {"model", "damping_min_airspeed_mps", "reference_point_m",
                      // all models
@@ -292,17 +296,8 @@ AeroParams read_aerodynamics(const Value& value) {
                      "C_m_alpha", "C_m_delta_e", "C_Y_0", "C_Y_beta", "C_Y_delta_a", "C_Y_delta_r", "C_ell_0",
                      "C_ell_beta", "C_ell_delta_a", "C_ell_delta_r", "C_n_0", "C_n_beta", "C_n_delta_a", "C_n_delta_r",
                      "M", "alpha0_deg", "alpha0_rad", "e_oswald", "drag_model"});
-  const AeroModel model = r.require("model").choice<AeroModel>(
-      {{"constant", AeroModel::constant}, {"beard_mclain", AeroModel::beard_mclain}, {"table", AeroModel::table}});
-  switch (model) {
-    case AeroModel::beard_mclain:
-      return read_beard_mclain(r);
-    case AeroModel::table:
-      return read_table_aero(r);
-    case AeroModel::constant:
-      break;
-  }
-  return read_constant(r);
+  const ComponentKind& kind = choose_component_kind("aerodynamics", r.require("model"));
+  return kind.read(kind, r);
 }
 
 }  // namespace uavdyn::io_detail

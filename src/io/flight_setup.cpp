@@ -1,4 +1,4 @@
-// The model of a vehicle in the few-option environment of an analysis.
+// The scenario of a vehicle in the few-option environment of an analysis.
 
 #include "uavdyn/io/flight_setup.hpp"
 
@@ -49,10 +49,6 @@ Scenario make_setup_scenario(const VehicleConfig& vehicle, const FlightSetup& se
   }
   s.wind.steady_N = setup.wind_N;
   return s;
-}
-
-Model build_model(const VehicleConfig& vehicle, const FlightSetup& setup) {
-  return build_model(make_setup_scenario(vehicle, setup));
 }
 
 }  // namespace uavdyn

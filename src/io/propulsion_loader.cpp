@@ -1,19 +1,18 @@
-// The `propulsion:` list of a vehicle: one mapping per unit, model simple (Beard & McLain 2012,
-// eq. 4.18) or motor_propeller (McLain's propeller addendum, mavsim) (docs/scenario_format.md,
-// "propulsion").
+// The `propulsion:` list of a vehicle: one mapping per unit, and the readers of its models simple
+// (Beard & McLain 2012, eq. 4.18) and motor_propeller (McLain's propeller addendum, mavsim),
+// registered in src/io/component_kinds.cpp (docs/scenario_format.md, "propulsion").
 
 #include <cmath>
 #include <cstddef>
 #include <string_view>
 #include <vector>
 
+#include "io/internal/component_kinds.hpp"
 #include "io/internal/sections.hpp"
 
 namespace uavdyn::io_detail {
 
 namespace {
-
-enum class PropulsionModel { simple, motor_propeller };
 
 constexpr std::string_view kSimpleOnly[] = {"S_prop_m2", "C_prop", "k_motor_mps", "k_T_P_N_m_s2", "k_Omega_radps"};
 constexpr std::string_view kMotorOnly[] = {"diameter_m",     "C_T0",
@@ -44,12 +43,14 @@ PropulsionMount read_mount(const MapReader& r) {
   return m;
 }
 
-SimplePropellerParams read_simple(const MapReader& r, const std::string& name) {
+}  // namespace
+
+SimplePropellerParams read_simple(const MapReader& r) {
   for (std::string_view k : kMotorOnly) {
     r.forbid(k, "applies only to model motor_propeller");
   }
   SimplePropellerParams p;
-  p.name = name;
+  p.name = r.require("name").string();
   p.S_prop = r.number("S_prop_m2");
   p.C_prop = r.number("C_prop");
   p.k_motor = r.number("k_motor_mps");
@@ -60,12 +61,12 @@ SimplePropellerParams read_simple(const MapReader& r, const std::string& name) {
   return p;
 }
 
-MotorPropellerParams read_motor_propeller(const MapReader& r, const std::string& name) {
+MotorPropellerParams read_motor_propeller(const MapReader& r) {
   for (std::string_view k : kSimpleOnly) {
     r.forbid(k, "applies only to model simple");
   }
   MotorPropellerParams p;
-  p.name = name;
+  p.name = r.require("name").string();
   p.diameter = r.number("diameter_m");
   p.C_T0 = r.number("C_T0");
   p.C_T1 = r.number("C_T1");
@@ -85,10 +86,8 @@ MotorPropellerParams read_motor_propeller(const MapReader& r, const std::string&
   return p;
 }
 
-}  // namespace
-
-std::vector<PropulsionParams> read_propulsion(const Value& list) {
-  std::vector<PropulsionParams> units;
+std::vector<ComponentConfig> read_propulsion(const Value& list) {
+  std::vector<ComponentConfig> units;
   std::vector<Value> names;  // the `name` of each unit, for the check that names are unique
   for (const Value& item : list.items()) {
     const MapReader r(item, {"name",           "model",
@@ -117,13 +116,8 @@ std::vector<PropulsionParams> read_propulsion(const Value& list) {
       }
     }
     names.push_back(name);
-    const PropulsionModel model = r.require("model").choice<PropulsionModel>(
-        {{"simple", PropulsionModel::simple}, {"motor_propeller", PropulsionModel::motor_propeller}});
-    if (model == PropulsionModel::simple) {
-      units.emplace_back(read_simple(r, n));
-    } else {
-      units.emplace_back(read_motor_propeller(r, n));
-    }
+    const ComponentKind& kind = choose_component_kind("propulsion", r.require("model"));
+    units.push_back(kind.read(kind, r));
   }
   return units;
 }

@@ -60,6 +60,7 @@
 #include <filesystem>
 #include <string>
 
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/dynamics/rigid_body.hpp"
 #include "uavdyn/dynamics/state.hpp"
 #include "uavdyn/forces/propulsion.hpp"
@@ -225,13 +226,13 @@ TEST(MavsimChap4, BundledFileHoldsTheCheckedParameters) {
   EXPECT_EQ(v.mass.I_Bo_B(0, 2), -kJxz);  // J = [[Jx, 0, -Jxz], ...]
   EXPECT_EQ(v.reference.area, kS);
   EXPECT_EQ(v.reference.span, kB);
-  ASSERT_TRUE(std::holds_alternative<BeardMcLainAeroParams>(v.aero));
-  const auto& a = std::get<BeardMcLainAeroParams>(v.aero);
+  ASSERT_TRUE(v.aero.holds<BeardMcLainAeroParams>());
+  const auto& a = v.aero.params<BeardMcLainAeroParams>();
   EXPECT_EQ(a.C_Y_beta, kCYbeta);
   EXPECT_EQ(a.C_ell_beta, kCellbeta);
   EXPECT_EQ(a.C_n_beta, kCnbeta);
   ASSERT_EQ(v.propulsion.size(), 1u);
-  EXPECT_TRUE(std::holds_alternative<MotorPropellerParams>(v.propulsion[0]));
+  EXPECT_TRUE(v.propulsion[0].holds<MotorPropellerParams>());
 }
 
 TEST(MavsimChap4, QuaternionIsBodyToNed) {

@@ -22,6 +22,7 @@
 #include <limits>
 
 #include "uavdyn/analysis/trim.hpp"
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/dynamics/state.hpp"
 #include "uavdyn/io/flight_setup.hpp"
 #include "uavdyn/math/quaternion.hpp"

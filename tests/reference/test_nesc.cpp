@@ -15,6 +15,7 @@
 #include <variant>
 #include <vector>
 
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/io/scenario.hpp"
 #include "uavdyn/sim/log_columns.hpp"
 #include "uavdyn/sim/simulator.hpp"

@@ -1,11 +1,11 @@
 #pragma once
 /// @file
-/// A Model of a vehicle in a simple environment, for analysis without a scenario file (the
+/// The scenario of a vehicle in a simple environment, for analysis without a scenario file (the
 /// `uavdyn trim` and `uavdyn linearize` commands, and Python): the Earth, the gravity, the
-/// atmosphere and a steady wind chosen by a few options.
+/// atmosphere and a steady wind chosen by a few options. Its Model: build_model(vehicle, setup),
+/// uavdyn/assembly/build_model.hpp.
 #include <optional>
 #include "uavdyn/dynamics/earth_model.hpp"
-#include "uavdyn/dynamics/model.hpp"
 #include "uavdyn/frames/geodetic.hpp"
 #include "uavdyn/io/scenario.hpp"
 #include "uavdyn/math/types.hpp"
@@ -29,8 +29,5 @@ struct FlightSetup {
 /// Throws ConfigError naming the option (`density_kgpm3`, `gravity_mps2`, `wind_ned_mps`,
 /// `lat_deg`) when a value is not valid, e.g. constant gravity with the ellipsoidal Earth.
 Scenario make_setup_scenario(const VehicleConfig& vehicle, const FlightSetup& setup);
-
-/// build_model(make_setup_scenario(vehicle, setup)).
-Model build_model(const VehicleConfig& vehicle, const FlightSetup& setup);
 
 }  // namespace uavdyn

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// Scenario and vehicle files (YAML): loading them into validated configuration structs and
-/// building a Model from them. The schema, with every key, its unit, default and rule, is in
-/// docs/scenario_format.md; examples/nesc/ holds the NESC check-cases 1 to 10 in this format.
+/// Scenario and vehicle files (YAML): loading them into validated configuration structs (plain
+/// data; uavdyn/assembly/build_model.hpp builds the Model from them). The schema, with every key,
+/// its unit, default and rule, is in docs/scenario_format.md; examples/nesc/ holds the NESC check-cases 1 to 10 in this format.
 ///
 /// Units: SI, angles in degrees only in the files (converted to rad on load); every key whose unit
 /// could be ambiguous carries it in its name (`h_m`, `duration_s`, `density_kgpm3`).
@@ -15,7 +15,6 @@
 /// Unknown keys, NaN/inf values, strings where numbers belong and a wrong number of vector
 /// components are all rejected; nothing is silently ignored.
 
-#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -32,20 +31,16 @@
 #include "uavdyn/env/gravity.hpp"
 #include "uavdyn/env/turbulence.hpp"
 #include "uavdyn/env/wind.hpp"
+// The parameters of the registered component kinds, for ComponentConfig::params<P>().
 #include "uavdyn/forces/beard_mclain_aero.hpp"
 #include "uavdyn/forces/constant_aero.hpp"
 #include "uavdyn/forces/propulsion.hpp"
 #include "uavdyn/forces/table_aero.hpp"
+#include "uavdyn/io/component_config.hpp"
 #include "uavdyn/sim/control_timeline.hpp"
 #include "uavdyn/sim/simulator.hpp"
 
 namespace uavdyn {
-
-/// The aerodynamics of a vehicle, key `aerodynamics` (`model: constant | beard_mclain | table`).
-using AeroParams = std::variant<ConstantAeroParams, BeardMcLainAeroParams, TableAeroParams>;
-
-/// One propulsion unit, an item of the list `propulsion` (`model: simple | motor_propeller`).
-using PropulsionParams = std::variant<SimplePropellerParams, MotorPropellerParams>;
 
 /// A vehicle (an airframe): mass properties, reference geometry, aerodynamics, propulsion units
 /// and the control system (mixer and actuators). The schema of the file is in
@@ -56,10 +51,14 @@ struct VehicleConfig {
   std::string source;          ///< where the numbers come from; key `source` (optional)
   MassProperties mass;         ///< keys `mass_kg`, `inertia_kgm2` (kg, kg m^2 about Bo in B)
   ReferenceGeometry reference; ///< key `reference` (m^2, m)
-  AeroParams aero;             ///< key `aerodynamics`
-  /// Key `propulsion` (optional: none), in file order; build_model adds them after the
+  /// Key `aerodynamics`: a ComponentConfig of section "aerodynamics" (model constant,
+  /// beard_mclain or table: the kinds registered in src/io/component_kinds.cpp), e.g.
+  /// `aero.params<BeardMcLainAeroParams>()`. Empty in a default-constructed VehicleConfig.
+  ComponentConfig aero;
+  /// Key `propulsion` (optional: none): one ComponentConfig of section "propulsion" per unit
+  /// (model simple or motor_propeller), in file order; build_model adds them after the
   /// aerodynamics in this order.
-  std::vector<PropulsionParams> propulsion;
+  std::vector<ComponentConfig> propulsion;
   /// Key `controls` (optional: the conventional mixer, no limits or lag on the surfaces, the
   /// throttle limited to 0..1).
   ControlSystemParams controls;
@@ -109,13 +108,5 @@ VehicleConfig load_vehicle(const std::string& path);
 /// Reads and validates a scenario file and the vehicle file it names (docs/scenario_format.md).
 /// Throws ConfigError "<path>:<line>: <key path>...: <rule>".
 Scenario load_scenario(const std::string& path);
-
-/// The Model of a scenario: a RigidBody from the mass properties; an Environment from the Earth,
-/// gravity, atmosphere, wind, turbulence and gusts; the components, first the aerodynamics (ConstantAero,
-/// BeardMcLainAero or TableAero) and then each propulsion unit (SimplePropeller or
-/// MotorPropeller) in file order; and the ControlSystem of `vehicle.controls`. Throws ConfigError
-/// (prefixed with the scenario's file when it has one) when a hand-made Scenario does not validate.
-/// `extra_blocks` are laid out after the components (Model's class doc).
-Model build_model(const Scenario& scenario, std::vector<std::unique_ptr<StateBlock>> extra_blocks = {});
 
 }  // namespace uavdyn

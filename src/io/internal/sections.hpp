@@ -19,13 +19,13 @@ namespace uavdyn::io_detail {
 /// below are its parts (src/io/vehicle_loader.cpp).
 VehicleConfig read_vehicle(const Value& vehicle);
 
-/// A vehicle's `aerodynamics` mapping: `model` constant, beard_mclain or table
-/// (src/io/aero_loader.cpp).
-AeroParams read_aerodynamics(const Value& aerodynamics);
+/// A vehicle's `aerodynamics` mapping: `model` one of the kinds registered under "aerodynamics"
+/// (src/io/aero_loader.cpp, src/io/component_kinds.cpp).
+ComponentConfig read_aerodynamics(const Value& aerodynamics);
 
-/// A vehicle's `propulsion` list, one mapping per unit, `model` simple or motor_propeller; unit
-/// names unique (src/io/propulsion_loader.cpp).
-std::vector<PropulsionParams> read_propulsion(const Value& propulsion);
+/// A vehicle's `propulsion` list, one mapping per unit, `model` one of the kinds registered under
+/// "propulsion"; unit names unique (src/io/propulsion_loader.cpp, src/io/component_kinds.cpp).
+std::vector<ComponentConfig> read_propulsion(const Value& propulsion);
 
 /// A vehicle's `controls` mapping: the mixer and an actuator per surface of that mixer and the
 /// throttle (src/io/actuator_loader.cpp).

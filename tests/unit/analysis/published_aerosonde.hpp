@@ -16,6 +16,7 @@
 #include <cmath>
 #include <string>
 
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/dynamics/model.hpp"
 #include "uavdyn/frames/wind_triangle.hpp"
 #include "uavdyn/io/scenario.hpp"

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "uavdyn/analysis/step_stability.hpp"
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/io/scenario.hpp"
 #include "uavdyn/io/scenario_start.hpp"

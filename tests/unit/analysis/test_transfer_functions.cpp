@@ -21,6 +21,7 @@
 #include "published_aerosonde.hpp"
 #include "uavdyn/analysis/linearize.hpp"
 #include "uavdyn/analysis/transfer_functions.hpp"
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/core/error.hpp"
 
 namespace uavdyn {

@@ -8,6 +8,7 @@
 
 #include "trim_fixture.hpp"
 #include "uavdyn/analysis/trim.hpp"
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/math/types.hpp"
 
@@ -148,7 +149,7 @@ TEST(Trim, CustomTrimsAgreeWithTheSteadyTrim) {
 // and is zero at the trim, and the trim is the quasi-static rotor's.
 TEST(Trim, RotorSpeedStateSettles) {
   VehicleConfig v = load_vehicle("aerosonde");
-  auto& prop = std::get<MotorPropellerParams>(v.propulsion.at(0));
+  auto& prop = v.propulsion.at(0).params<MotorPropellerParams>();
   const Model quasi_static = build_model(v, test::book_setup());
   prop.rotor_dynamics = true;
   prop.rotor_inertia = 0.002;

@@ -2,6 +2,7 @@
 // The models the trim tests fly: bundled airframes in Beard & McLain's constant air and gravity.
 #include <string>
 
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/io/flight_setup.hpp"
 
 namespace test {

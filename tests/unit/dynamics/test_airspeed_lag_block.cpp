@@ -13,6 +13,7 @@
 
 #include "uavdyn/analysis/linearize.hpp"
 #include "uavdyn/analysis/trim.hpp"
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/dynamics/airspeed_lag_block.hpp"
 #include "uavdyn/io/scenario.hpp"

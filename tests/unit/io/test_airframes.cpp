@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/io/airframe_path.hpp"
 #include "uavdyn/io/scenario.hpp"
@@ -90,7 +91,7 @@ TEST(BundledAirframes, EachLoadsByNameAndByPathAndBuildsAModel) {
     EXPECT_EQ(by_name.name, by_path.name);
     EXPECT_EQ(by_name.mass.I_Bo_B, by_path.mass.I_Bo_B);
     EXPECT_FALSE(by_name.source.empty()) << "every bundled file cites its source";
-    EXPECT_TRUE(std::holds_alternative<BeardMcLainAeroParams>(by_name.aero));
+    EXPECT_TRUE(by_name.aero.holds<BeardMcLainAeroParams>());
     EXPECT_EQ(by_name.propulsion.size(), 1u);
     const Model m = build_model(flat_scenario(by_name));
     EXPECT_EQ(m.components().size(), 2u);  // aerodynamics, then the propeller
@@ -161,7 +162,7 @@ TEST(BundledAirframes, AerosondeIsTheMavsimParameterSet) {
   EXPECT_EQ(v.reference.area, 0.55);
   EXPECT_EQ(v.reference.span, 2.8956);
   EXPECT_EQ(v.reference.chord, 0.18994);
-  const auto& a = std::get<BeardMcLainAeroParams>(v.aero);
+  const auto& a = v.aero.params<BeardMcLainAeroParams>();
   EXPECT_EQ(a.drag_model, BeardMcLainDragModel::quadratic_polar);
   expect_coefficients(a, {{"C_L_0", &P::C_L_0, 0.23},
                           {"C_L_alpha", &P::C_L_alpha, 5.61},
@@ -196,7 +197,7 @@ TEST(BundledAirframes, AerosondeIsTheMavsimParameterSet) {
                           {"C_n_delta_a", &P::C_n_delta_a, -0.011},
                           {"C_n_delta_r", &P::C_n_delta_r, -0.069}});
   ASSERT_EQ(v.propulsion.size(), 1u);
-  const auto& m = std::get<MotorPropellerParams>(v.propulsion[0]);
+  const auto& m = v.propulsion[0].params<MotorPropellerParams>();
   EXPECT_EQ(m.diameter, 0.508);
   EXPECT_EQ(m.kv_rpm_per_volt, 145.0);
   EXPECT_EQ(m.resistance, 0.042);
@@ -229,7 +230,7 @@ TEST(BundledAirframes, Aerosonde2012IsTheBookParameterSet) {
   EXPECT_EQ(v.reference.area, 0.55);
   EXPECT_EQ(v.reference.span, 2.8956);
   EXPECT_EQ(v.reference.chord, 0.18994);
-  const auto& a = std::get<BeardMcLainAeroParams>(v.aero);
+  const auto& a = v.aero.params<BeardMcLainAeroParams>();
   EXPECT_EQ(a.drag_model, BeardMcLainDragModel::quadratic_polar);
   expect_coefficients(a, {{"C_L_0", &P::C_L_0, 0.28},
                           {"C_L_alpha", &P::C_L_alpha, 3.45},
@@ -259,7 +260,7 @@ TEST(BundledAirframes, Aerosonde2012IsTheBookParameterSet) {
                           {"C_n_delta_a", &P::C_n_delta_a, 0.06},
                           {"C_n_delta_r", &P::C_n_delta_r, -0.032}});
   ASSERT_EQ(v.propulsion.size(), 1u);
-  const auto& s = std::get<SimplePropellerParams>(v.propulsion[0]);
+  const auto& s = v.propulsion[0].params<SimplePropellerParams>();
   EXPECT_EQ(s.S_prop, 0.2027);
   EXPECT_EQ(s.C_prop, 1.0);
   EXPECT_EQ(s.k_motor, 80.0);
@@ -279,7 +280,7 @@ TEST(BundledAirframes, ZagiIsTheBookFlyingWing) {
   EXPECT_EQ(v.reference.area, 0.2589);
   EXPECT_EQ(v.reference.span, 1.4224);
   EXPECT_EQ(v.reference.chord, 0.3302);
-  const auto& a = std::get<BeardMcLainAeroParams>(v.aero);
+  const auto& a = v.aero.params<BeardMcLainAeroParams>();
   expect_coefficients(a, {{"C_L_0", &P::C_L_0, 0.09167},
                           {"C_L_alpha", &P::C_L_alpha, 3.5016},
                           {"C_L_q", &P::C_L_q, 2.8932},
@@ -306,7 +307,7 @@ TEST(BundledAirframes, ZagiIsTheBookFlyingWing) {
                           {"C_ell_delta_r", &P::C_ell_delta_r, 0.0},
                           {"C_n_delta_r", &P::C_n_delta_r, 0.0}});
   EXPECT_EQ(std::abs(a.C_n_beta), 0.0004);  // magnitude agreed by every transcription
-  const auto& s = std::get<SimplePropellerParams>(v.propulsion[0]);
+  const auto& s = v.propulsion[0].params<SimplePropellerParams>();
   EXPECT_EQ(s.S_prop, 0.0314);
   EXPECT_EQ(s.C_prop, 1.0);
   EXPECT_EQ(s.k_motor, 20.0);
@@ -524,7 +525,7 @@ TEST(AirframeFile, BeardMcLainPropulsionAndControlsLoad) {
   const std::string path = files.write("wing.yaml", kGood);
   const VehicleConfig v = load_vehicle(path);
   EXPECT_EQ(v.mass.I_Bo_B(0, 2), -0.01);
-  const auto& a = std::get<BeardMcLainAeroParams>(v.aero);
+  const auto& a = v.aero.params<BeardMcLainAeroParams>();
   EXPECT_EQ(a.C_L_0, 0.2);
   EXPECT_EQ(a.C_L_alpha, 5.0);
   EXPECT_EQ(a.C_D_p, 0.02);
@@ -536,14 +537,14 @@ TEST(AirframeFile, BeardMcLainPropulsionAndControlsLoad) {
   EXPECT_EQ(a.damping_min_airspeed, 0.1524);  // default
   // Propulsion, in file order.
   ASSERT_EQ(v.propulsion.size(), 2u);
-  const auto& front = std::get<MotorPropellerParams>(v.propulsion[0]);
+  const auto& front = v.propulsion[0].params<MotorPropellerParams>();
   EXPECT_EQ(front.name, "front");
   EXPECT_EQ(front.mount.p_BoP_B, Vec3(0.3, 0.0, 0.0));
   EXPECT_EQ(front.kv_rpm_per_volt, 900.0);
   EXPECT_EQ(front.cells, 3);
   EXPECT_EQ(front.cell_voltage, 3.7);  // default
   EXPECT_EQ(front.C_Q1, 0.004);
-  const auto& rear = std::get<SimplePropellerParams>(v.propulsion[1]);
+  const auto& rear = v.propulsion[1].params<SimplePropellerParams>();
   EXPECT_EQ(rear.name, "rear");
   EXPECT_EQ(rear.mount.spin, -1);
   EXPECT_EQ(rear.mount.axis_B, Vec3::UnitX());  // default
@@ -602,7 +603,7 @@ TEST(AirframeFile, AlphaZeroInDegreesAndTheLinearDragModel) {
   text.replace(text.find("drag_model: quadratic_polar"), 27, "drag_model: linear");
   text.replace(text.find("C_D_p: 0.02"), 11, "C_D_0: 0.03\n  C_D_alpha: 0.3");
   text.replace(text.find("  e_oswald: 0.8\n"), 16, "");
-  const auto a = std::get<BeardMcLainAeroParams>(load_vehicle(files.write("lin.yaml", text)).aero);
+  const auto a = load_vehicle(files.write("lin.yaml", text)).aero.params<BeardMcLainAeroParams>();
   EXPECT_NEAR(a.alpha0, 27.0 * kDeg, 1e-16);
   EXPECT_EQ(a.drag_model, BeardMcLainDragModel::linear);
   EXPECT_EQ(a.C_D_0, 0.03);
@@ -628,7 +629,7 @@ TEST(AirframeFile, ElevonAndVtailMixers) {
 TEST(AirframeFile, TableAerodynamicsLoad) {
   const TempDir files;
   const VehicleConfig v = load_vehicle(files.write("t.yaml", kBase + kTable));
-  const auto& a = std::get<TableAeroParams>(v.aero);
+  const auto& a = v.aero.params<TableAeroParams>();
   EXPECT_EQ(a.force_axes, AeroForceAxes::stability);
   ASSERT_EQ(a.C_L.size(), 2u);
   ASSERT_EQ(a.C_L[0].variables.size(), 1u);
@@ -659,7 +660,7 @@ TEST(AirframeFile, ConstantAerodynamicsStillLoadAsBefore) {
   // The NESC vehicles (examples/nesc/vehicles/) have no propulsion and no controls.
   const VehicleConfig v =
       load_vehicle((fs::path(UAVDYN_SOURCE_DIR) / "examples" / "nesc" / "vehicles" / "brick.yaml").string());
-  EXPECT_TRUE(std::holds_alternative<ConstantAeroParams>(v.aero));
+  EXPECT_TRUE(v.aero.holds<ConstantAeroParams>());
   EXPECT_TRUE(v.propulsion.empty());
   EXPECT_EQ(build_model(flat_scenario(v)).state_count(), 13);
 }
@@ -667,7 +668,7 @@ TEST(AirframeFile, ConstantAerodynamicsStillLoadAsBefore) {
 TEST(AirframeFile, BuildModelNamesThePropulsionUnitOfAHandMadeScenario) {
   const TempDir files;
   Scenario s = flat_scenario(load_vehicle(files.write("wing.yaml", kGood)));
-  std::get<SimplePropellerParams>(s.vehicle.propulsion[1]).k_motor = -1.0;
+  s.vehicle.propulsion[1].params<SimplePropellerParams>().k_motor = -1.0;
   s.file = "hand.yaml";
   try {
     (void)build_model(s);
@@ -879,7 +880,7 @@ TEST(AirframeFile, RenamedAeroKeysLoadTheirValues) {
       "c.yaml", kBase + "aerodynamics:\n  model: constant\n  C_D: 0.11\n  C_Y: -0.12\n  C_L: 0.13\n  C_ell: 0.014\n"
                         "  C_m: -0.015\n  C_n: 0.016\n  C_ell_p: -0.41\n  C_ell_r: 0.12\n  C_m_q: -8.5\n"
                         "  C_n_p: -0.031\n  C_n_r: -0.21\n"));
-  const auto& ca = std::get<ConstantAeroParams>(c.aero);
+  const auto& ca = c.aero.params<ConstantAeroParams>();
   EXPECT_EQ(ca.C_D, 0.11);
   EXPECT_EQ(ca.C_Y, -0.12);
   EXPECT_EQ(ca.C_L, 0.13);
@@ -902,7 +903,7 @@ TEST(AirframeFile, RenamedAeroKeysLoadTheirValues) {
       "  C_D_q: 0.5\n  C_Y_p: -0.6\n  C_Y_r: 0.7\n  C_L_q: 4.5\n  C_ell_p: -0.45\n  C_ell_r: 0.15\n"
       "  C_m_q: -9.5\n  C_n_p: -0.035\n  C_n_r: -0.25\n";
   const VehicleConfig t = load_vehicle(files.write("t.yaml", table));
-  const auto& ta = std::get<TableAeroParams>(t.aero);
+  const auto& ta = t.aero.params<TableAeroParams>();
   const std::vector<AeroTableParams>* const lists[] = {&ta.C_D, &ta.C_Y, &ta.C_L, &ta.C_ell, &ta.C_m, &ta.C_n};
   for (int i = 0; i < 6; ++i) {
     SCOPED_TRACE(table_keys[i]);
@@ -921,7 +922,7 @@ TEST(AirframeFile, RenamedAeroKeysLoadTheirValues) {
   // Beard-McLain: the damping keys it shares with the table model.
   const VehicleConfig b = load_vehicle(files.write(
       "b.yaml", with(kGood, "  C_L_0: 0.2\n", "  C_L_0: 0.2\n  C_D_q: 0.5\n  C_Y_p: -0.6\n  C_ell_r: 0.15\n")));
-  const auto& ba = std::get<BeardMcLainAeroParams>(b.aero);
+  const auto& ba = b.aero.params<BeardMcLainAeroParams>();
   EXPECT_EQ(ba.C_D_q, 0.5);
   EXPECT_EQ(ba.C_Y_p, -0.6);
   EXPECT_EQ(ba.C_ell_r, 0.15);

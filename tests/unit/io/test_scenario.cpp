@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/io/scenario.hpp"
 #include "temp_files.hpp"
@@ -96,11 +97,11 @@ TEST(NescScenarios, SphereVehicleFileMatchesTheDaveMlModel) {
   EXPECT_EQ(I(1, 2), 0.0);
   expect_rel_near(v.reference.area, 0.1963495 * kFt * kFt, "S 0.1963495 ft^2");
   expect_rel_near(v.reference.span, 0.5 * kFt, "diameter 0.5 ft");
-  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).C_D, 0.1);
-  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).C_L, 0.0);
-  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).C_ell_p, 0.0);
-  expect_rel_near(std::get<ConstantAeroParams>(v.aero).damping_min_airspeed, 0.5 * kFt, "0.5 ft/s");
-  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).p_BoP_B, Vec3::Zero());
+  EXPECT_EQ(v.aero.params<ConstantAeroParams>().C_D, 0.1);
+  EXPECT_EQ(v.aero.params<ConstantAeroParams>().C_L, 0.0);
+  EXPECT_EQ(v.aero.params<ConstantAeroParams>().C_ell_p, 0.0);
+  expect_rel_near(v.aero.params<ConstantAeroParams>().damping_min_airspeed, 0.5 * kFt, "0.5 ft/s");
+  EXPECT_EQ(v.aero.params<ConstantAeroParams>().p_BoP_B, Vec3::Zero());
 }
 
 TEST(NescScenarios, BrickVehicleFileMatchesTheDaveMlModel) {
@@ -112,12 +113,12 @@ TEST(NescScenarios, BrickVehicleFileMatchesTheDaveMlModel) {
   expect_rel_near(v.reference.area, 0.22222 * kFt * kFt, "S");
   expect_rel_near(v.reference.span, 0.33333 * kFt, "b");
   expect_rel_near(v.reference.chord, 0.66667 * kFt, "cbar");
-  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).C_D, 0.01);
-  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).C_ell_p, -1.0);
-  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).C_m_q, -1.0);
-  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).C_n_r, -1.0);
-  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).C_ell_r, 0.0);
-  EXPECT_EQ(std::get<ConstantAeroParams>(v.aero).C_n_p, 0.0);
+  EXPECT_EQ(v.aero.params<ConstantAeroParams>().C_D, 0.01);
+  EXPECT_EQ(v.aero.params<ConstantAeroParams>().C_ell_p, -1.0);
+  EXPECT_EQ(v.aero.params<ConstantAeroParams>().C_m_q, -1.0);
+  EXPECT_EQ(v.aero.params<ConstantAeroParams>().C_n_r, -1.0);
+  EXPECT_EQ(v.aero.params<ConstantAeroParams>().C_ell_r, 0.0);
+  EXPECT_EQ(v.aero.params<ConstantAeroParams>().C_n_p, 0.0);
 }
 
 // The inline vehicles of cases 1-3 are the vehicle files with the cases' overrides only.
@@ -127,8 +128,8 @@ void expect_same_body(const VehicleConfig& a, const VehicleConfig& b) {
   EXPECT_EQ(a.reference.area, b.reference.area);
   EXPECT_EQ(a.reference.span, b.reference.span);
   EXPECT_EQ(a.reference.chord, b.reference.chord);
-  EXPECT_EQ(std::get<ConstantAeroParams>(a.aero).damping_min_airspeed,
-            std::get<ConstantAeroParams>(b.aero).damping_min_airspeed);
+  EXPECT_EQ(a.aero.params<ConstantAeroParams>().damping_min_airspeed,
+            b.aero.params<ConstantAeroParams>().damping_min_airspeed);
 }
 
 TEST(NescScenarios, Case01IsTheDraglessSphereDroppedFrom30000Ft) {
@@ -136,7 +137,7 @@ TEST(NescScenarios, Case01IsTheDraglessSphereDroppedFrom30000Ft) {
   EXPECT_EQ(s.initial.geodetic.h, 9144.0);  // 30000 ft x 0.3048 m/ft, exact
   EXPECT_EQ(s.initial.geodetic.h, 30000 * kFt);
   EXPECT_EQ(s.vehicle.file, s.file);         // inline vehicle
-  EXPECT_EQ(std::get<ConstantAeroParams>(s.vehicle.aero).C_D, 0.0);  // CD_override
+  EXPECT_EQ(s.vehicle.aero.params<ConstantAeroParams>().C_D, 0.0);  // CD_override
   expect_same_body(s.vehicle, load_vehicle(nesc("vehicles/sphere.yaml")));
   // WGS-84, rotating, J2 gravitation with the NESC J2.
   EXPECT_EQ(s.earth.ellipsoid.a, kWgs84.a);
@@ -169,19 +170,19 @@ TEST(NescScenarios, Cases02And03AreTheDraglessBrickWithoutAndWithDamping) {
   const Scenario s3 = load_scenario(nesc("atmos_03_tumbling_brick_damping.yaml"));
   for (const Scenario* s : {&s2, &s3}) {
     expect_same_body(s->vehicle, brick);
-    EXPECT_EQ(std::get<ConstantAeroParams>(s->vehicle.aero).C_D, 0.0);
+    EXPECT_EQ(s->vehicle.aero.params<ConstantAeroParams>().C_D, 0.0);
     // 10, 20, 30 deg/s relative to inertial space.
     EXPECT_NEAR(s->initial.w_B.x() * kDegPerRadTest, 10.0, 1e-13);
     EXPECT_NEAR(s->initial.w_B.y() * kDegPerRadTest, 20.0, 1e-13);
     EXPECT_NEAR(s->initial.w_B.z() * kDegPerRadTest, 30.0, 1e-13);
     EXPECT_EQ(s->initial.rates_frame, InitialCondition::RatesFrame::inertial);
   }
-  EXPECT_EQ(std::get<ConstantAeroParams>(s2.vehicle.aero).C_ell_p, 0.0);
-  EXPECT_EQ(std::get<ConstantAeroParams>(s2.vehicle.aero).C_m_q, 0.0);
-  EXPECT_EQ(std::get<ConstantAeroParams>(s2.vehicle.aero).C_n_r, 0.0);
-  EXPECT_EQ(std::get<ConstantAeroParams>(s3.vehicle.aero).C_ell_p, std::get<ConstantAeroParams>(brick.aero).C_ell_p);
-  EXPECT_EQ(std::get<ConstantAeroParams>(s3.vehicle.aero).C_m_q, std::get<ConstantAeroParams>(brick.aero).C_m_q);
-  EXPECT_EQ(std::get<ConstantAeroParams>(s3.vehicle.aero).C_n_r, std::get<ConstantAeroParams>(brick.aero).C_n_r);
+  EXPECT_EQ(s2.vehicle.aero.params<ConstantAeroParams>().C_ell_p, 0.0);
+  EXPECT_EQ(s2.vehicle.aero.params<ConstantAeroParams>().C_m_q, 0.0);
+  EXPECT_EQ(s2.vehicle.aero.params<ConstantAeroParams>().C_n_r, 0.0);
+  EXPECT_EQ(s3.vehicle.aero.params<ConstantAeroParams>().C_ell_p, brick.aero.params<ConstantAeroParams>().C_ell_p);
+  EXPECT_EQ(s3.vehicle.aero.params<ConstantAeroParams>().C_m_q, brick.aero.params<ConstantAeroParams>().C_m_q);
+  EXPECT_EQ(s3.vehicle.aero.params<ConstantAeroParams>().C_n_r, brick.aero.params<ConstantAeroParams>().C_n_r);
 }
 
 TEST(NescScenarios, Cases04And05AreTheRoundEarthWithPointMassGravity) {
@@ -194,7 +195,7 @@ TEST(NescScenarios, Cases04And05AreTheRoundEarthWithPointMassGravity) {
     const auto& g = std::get<GravitationParams>(s->gravity);
     EXPECT_EQ(g.kind, GravitationKind::point_mass);
     EXPECT_EQ(g.GM, kWgs84.GM);
-    EXPECT_EQ(std::get<ConstantAeroParams>(s->vehicle.aero).C_D, 0.1);
+    EXPECT_EQ(s->vehicle.aero.params<ConstantAeroParams>().C_D, 0.1);
     EXPECT_EQ(s->vehicle.file, nesc("vehicles/sphere.yaml"));
   }
   EXPECT_EQ(s4.earth.rotation_rate(), 0.0);
@@ -341,9 +342,9 @@ TEST(ScenarioFile, TheSmallScenarioLoadsWithItsValuesAndDefaults) {
   EXPECT_EQ(s.vehicle.file, path);
   EXPECT_EQ(s.vehicle.mass.mass, 2.0);
   EXPECT_EQ(s.vehicle.mass.I_Bo_B, make_inertia(0.1, 0.2, 0.25));
-  EXPECT_EQ(std::get<ConstantAeroParams>(s.vehicle.aero).C_D, 0.05);
-  EXPECT_EQ(std::get<ConstantAeroParams>(s.vehicle.aero).C_m, 0.0);                         // default
-  EXPECT_EQ(std::get<ConstantAeroParams>(s.vehicle.aero).damping_min_airspeed, 0.1524);     // default
+  EXPECT_EQ(s.vehicle.aero.params<ConstantAeroParams>().C_D, 0.05);
+  EXPECT_EQ(s.vehicle.aero.params<ConstantAeroParams>().C_m, 0.0);                         // default
+  EXPECT_EQ(s.vehicle.aero.params<ConstantAeroParams>().damping_min_airspeed, 0.1524);     // default
   EXPECT_EQ(s.earth.kind, EarthKind::flat);
   EXPECT_EQ(s.earth.origin.lat, 0.0);  // NED initial position: the origin defaults to 0, 0, 0
   EXPECT_EQ(s.earth.origin.h, 0.0);

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/io/flight_setup.hpp"
 #include "uavdyn/io/scenario_start.hpp"

@@ -13,6 +13,7 @@
 #include <variant>
 #include <vector>
 
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/io/scenario.hpp"
 #include "uavdyn/io/scenario_text.hpp"
@@ -79,7 +80,7 @@ TEST(ScenarioFromText, EachNescExampleEqualsTheFileItCameFrom) {
     EXPECT_EQ(b.vehicle.file, a.vehicle.file);
     EXPECT_EQ(b.vehicle.mass.mass, a.vehicle.mass.mass);
     EXPECT_EQ(b.vehicle.mass.I_Bo_B, a.vehicle.mass.I_Bo_B);
-    EXPECT_EQ(std::get<ConstantAeroParams>(b.vehicle.aero).C_D, std::get<ConstantAeroParams>(a.vehicle.aero).C_D);
+    EXPECT_EQ(b.vehicle.aero.params<ConstantAeroParams>().C_D, a.vehicle.aero.params<ConstantAeroParams>().C_D);
     EXPECT_EQ(b.earth.origin.lat, a.earth.origin.lat);
     EXPECT_EQ(b.earth.origin.h, a.earth.origin.h);
     EXPECT_EQ(b.gravity.index(), a.gravity.index());

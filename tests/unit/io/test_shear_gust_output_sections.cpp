@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <string>
 
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/io/scenario.hpp"
 #include "uavdyn/io/scenario_text.hpp"

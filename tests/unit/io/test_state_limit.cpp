@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/vocabulary/state_vector.hpp"
 #include "uavdyn/io/scenario.hpp"

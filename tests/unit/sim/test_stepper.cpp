@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
+#include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/dynamics/control_system.hpp"
 #include "uavdyn/dynamics/model.hpp"

@@ -1,15 +1,15 @@
-// A Model from a Scenario: rigid body, environment, the aerodynamics and propulsion components,
-// and the control system.
+// A Model from a Scenario: rigid body, environment, the aerodynamics and propulsion components
+// (each built by its ComponentConfig), and the control system.
+
+#include "uavdyn/assembly/build_model.hpp"
 
 #include <memory>
 #include <string>
-#include <type_traits>
 #include <utility>
 #include <variant>
 #include <vector>
 
 #include "uavdyn/core/error.hpp"
-#include "uavdyn/io/scenario.hpp"
 
 namespace uavdyn {
 
@@ -22,35 +22,31 @@ GravityModel make_gravity(const std::variant<FlatGravityParams, GravitationParam
   return GravitationModel(std::get<GravitationParams>(params));
 }
 
-std::unique_ptr<ForceComponent> make_aero(const AeroParams& aero, const ReferenceGeometry& geometry) {
-  return std::visit(
-      [&](const auto& p) -> std::unique_ptr<ForceComponent> {
-        using P = std::decay_t<decltype(p)>;
-        if constexpr (std::is_same_v<P, ConstantAeroParams>) {
-          return std::make_unique<ConstantAero>(p, geometry);
-        } else if constexpr (std::is_same_v<P, BeardMcLainAeroParams>) {
-          return std::make_unique<BeardMcLainAero>(p, geometry);
-        } else {
-          return std::make_unique<TableAero>(p, geometry);
-        }
-      },
-      aero);
+/// The aerodynamics, which every vehicle has.
+std::unique_ptr<ForceComponent> make_aero(const ComponentConfig& aero, const ReferenceGeometry& geometry) {
+  if (aero.empty()) {
+    throw ConfigError("vehicle.aerodynamics: missing (the vehicle has no aerodynamic model)");
+  }
+  if (aero.section() != "aerodynamics") {
+    throw ConfigError("vehicle.aerodynamics: the " + aero.section() + " model '" + aero.model() +
+                      "' is not an aerodynamic model");
+  }
+  return aero.build(geometry);
 }
 
 /// Validates the unit with its place in the list ("vehicle.propulsion[1].diameter_m = ..."), then
 /// builds it.
-std::unique_ptr<ForceComponent> make_propulsion(const PropulsionParams& unit, std::size_t index) {
-  return std::visit(
-      [&](const auto& p) -> std::unique_ptr<ForceComponent> {
-        p.validate("vehicle.propulsion[" + std::to_string(index) + "]");
-        using P = std::decay_t<decltype(p)>;
-        if constexpr (std::is_same_v<P, SimplePropellerParams>) {
-          return std::make_unique<SimplePropeller>(p);
-        } else {
-          return std::make_unique<MotorPropeller>(p);
-        }
-      },
-      unit);
+std::unique_ptr<ForceComponent> make_propulsion(const ComponentConfig& unit, const ReferenceGeometry& geometry,
+                                                std::size_t index) {
+  const std::string prefix = "vehicle.propulsion[" + std::to_string(index) + "]";
+  if (unit.empty()) {
+    throw ConfigError(prefix + ": missing (the unit has no propulsion model)");
+  }
+  if (unit.section() != "propulsion") {
+    throw ConfigError(prefix + ": the " + unit.section() + " model '" + unit.model() + "' is not a propulsion model");
+  }
+  unit.validate(prefix);
+  return unit.build(geometry);
 }
 
 Model make_model(const Scenario& s, std::vector<std::unique_ptr<StateBlock>> extra_blocks) {
@@ -70,7 +66,7 @@ Model make_model(const Scenario& s, std::vector<std::unique_ptr<StateBlock>> ext
   std::vector<std::unique_ptr<ForceComponent>> components;
   components.push_back(make_aero(s.vehicle.aero, s.vehicle.reference));
   for (std::size_t i = 0; i < s.vehicle.propulsion.size(); ++i) {
-    components.push_back(make_propulsion(s.vehicle.propulsion[i], i));
+    components.push_back(make_propulsion(s.vehicle.propulsion[i], s.vehicle.reference, i));
   }
   s.vehicle.controls.validate("vehicle.controls");
   return Model(RigidBody(s.vehicle.mass), env, std::move(components), ControlSystem(s.vehicle.controls),
@@ -88,6 +84,10 @@ Model build_model(const Scenario& scenario, std::vector<std::unique_ptr<StateBlo
     }
     throw ConfigError(scenario.file + ": " + e.what());
   }
+}
+
+Model build_model(const VehicleConfig& vehicle, const FlightSetup& setup) {
+  return build_model(make_setup_scenario(vehicle, setup));
 }
 
 }  // namespace uavdyn
