@@ -35,8 +35,8 @@ std::string ComponentConfig::wrong_type_message(const std::type_info& asked) con
     return asked == typeid(void) ? std::string("ComponentConfig: empty (no model)")
                                  : "ComponentConfig: empty (no model), asked for " + type_name(asked);
   }
-  return "ComponentConfig: the " + section_ + " model '" + model_ + "' holds " + type_name(holder_->type()) +
-         ", not " + type_name(asked);
+  return "ComponentConfig: the " + section_ + " model '" + model_ + "' holds " + type_name(holder_->type()) + ", not " +
+         type_name(asked);
 }
 
 }  // namespace uavdyn

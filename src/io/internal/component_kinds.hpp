@@ -46,10 +46,10 @@ const ComponentKind& choose_component_kind(std::string_view section, const Value
 // The readers of the registered kinds. Each takes the section's MapReader, refuses the keys of
 // the other models of its section ("applies only to model ..."), and returns validated params.
 
-ConstantAeroParams read_constant(const MapReader& aerodynamics);        ///< src/io/aero_loader.cpp
-BeardMcLainAeroParams read_beard_mclain(const MapReader& aerodynamics); ///< src/io/aero_loader.cpp
-TableAeroParams read_table_aero(const MapReader& aerodynamics);         ///< src/io/aero_loader.cpp
-SimplePropellerParams read_simple(const MapReader& unit);               ///< src/io/propulsion_loader.cpp
-MotorPropellerParams read_motor_propeller(const MapReader& unit);       ///< src/io/propulsion_loader.cpp
+ConstantAeroParams read_constant(const MapReader& aerodynamics);         ///< src/io/aero_loader.cpp
+BeardMcLainAeroParams read_beard_mclain(const MapReader& aerodynamics);  ///< src/io/aero_loader.cpp
+TableAeroParams read_table_aero(const MapReader& aerodynamics);          ///< src/io/aero_loader.cpp
+SimplePropellerParams read_simple(const MapReader& unit);                ///< src/io/propulsion_loader.cpp
+MotorPropellerParams read_motor_propeller(const MapReader& unit);        ///< src/io/propulsion_loader.cpp
 
 }  // namespace uavdyn::io_detail

@@ -94,8 +94,8 @@ TEST(ComponentKinds, AnUnknownModelKeyListsTheRegisteredOnes) {
 }
 
 TEST(ComponentKinds, EachKindReadsIntoAConfigOfItsSectionModelAndParams) {
-  const VehicleConfig c = load_vehicle_from_string(kBase + "aerodynamics:\n  model: constant\n  C_D: 0.1\n" + kPropulsion,
-                                                   "c.yaml");
+  const VehicleConfig c =
+      load_vehicle_from_string(kBase + "aerodynamics:\n  model: constant\n  C_D: 0.1\n" + kPropulsion, "c.yaml");
   EXPECT_EQ(c.aero.section(), "aerodynamics");
   EXPECT_EQ(c.aero.model(), "constant");
   EXPECT_EQ(c.aero.name(), "");  // the aerodynamics has no name of its own in the file
@@ -111,15 +111,16 @@ TEST(ComponentKinds, EachKindReadsIntoAConfigOfItsSectionModelAndParams) {
   EXPECT_EQ(c.propulsion[1].name(), "rear");
   EXPECT_EQ(c.propulsion[1].params<SimplePropellerParams>().k_motor, 80.0);
 
-  const VehicleConfig b = load_vehicle_from_string(kBase + "aerodynamics:\n  model: beard_mclain\n  C_L_alpha: 5\n",
-                                                   "b.yaml");
+  const VehicleConfig b =
+      load_vehicle_from_string(kBase + "aerodynamics:\n  model: beard_mclain\n  C_L_alpha: 5\n", "b.yaml");
   EXPECT_EQ(b.aero.model(), "beard_mclain");
   EXPECT_EQ(b.aero.params<BeardMcLainAeroParams>().C_L_alpha, 5.0);
   EXPECT_TRUE(b.propulsion.empty());
 
   const VehicleConfig t = load_vehicle_from_string(
-      kBase + "aerodynamics:\n  model: table\n  C_L:\n    - axes: [{variable: alpha, breakpoints_deg: [0, 10]}]\n"
-              "      values: [0, 1]\n",
+      kBase +
+          "aerodynamics:\n  model: table\n  C_L:\n    - axes: [{variable: alpha, breakpoints_deg: [0, 10]}]\n"
+          "      values: [0, 1]\n",
       "t.yaml");
   EXPECT_EQ(t.aero.model(), "table");
   EXPECT_EQ(t.aero.params<TableAeroParams>().C_L.size(), 1u);
