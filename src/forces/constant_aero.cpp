@@ -10,12 +10,6 @@
 
 namespace uavdyn {
 
-void ReferenceGeometry::validate(const std::string& prefix) const {
-  require_positive(area, prefix + ".area_m2");
-  require_positive(span, prefix + ".span_m");
-  require_positive(chord, prefix + ".chord_m");
-}
-
 void ConstantAeroParams::validate(const std::string& prefix) const {
   const std::pair<const char*, double> coefficients[] = {
       {"C_D", C_D},         {"C_Y", C_Y},         {"C_L", C_L},     {"C_ell", C_ell}, {"C_m", C_m},    {"C_n", C_n},

@@ -65,6 +65,8 @@
 #include "uavdyn/dynamics/state.hpp"
 #include "uavdyn/forces/propulsion.hpp"
 #include "uavdyn/io/scenario.hpp"
+#include "uavdyn/dynamics/model.hpp"
+#include "uavdyn/forces/beard_mclain_aero.hpp"
 
 namespace uavdyn {
 namespace {

@@ -10,7 +10,7 @@
 #include <string_view>
 
 #include "uavdyn/forces/aero_coefficients.hpp"
-#include "uavdyn/forces/constant_aero.hpp"  // ReferenceGeometry
+#include "uavdyn/vocabulary/reference_geometry.hpp"
 #include "uavdyn/forces/force_component.hpp"
 
 namespace uavdyn {

@@ -7,18 +7,9 @@
 #include <string_view>
 
 #include "uavdyn/forces/force_component.hpp"
+#include "uavdyn/vocabulary/reference_geometry.hpp"
 
 namespace uavdyn {
-
-/// Reference geometry of an airframe.
-struct ReferenceGeometry {
-  double area = 1.0;   ///< S (m^2); key area_m2
-  double span = 1.0;   ///< b (m); key span_m
-  double chord = 1.0;  ///< mean aerodynamic chord c (m); key chord_m
-
-  /// Throws ConfigError naming `prefix`.area_m2 / span_m / chord_m: each finite and > 0.
-  void validate(const std::string& prefix = "vehicle.reference") const;
-};
 
 /// Coefficients of the constant model (in a vehicle file: `aerodynamics: {model: constant, ...}`,
 /// every coefficient optional, default 0).

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "uavdyn/forces/aero_coefficients.hpp"
-#include "uavdyn/forces/constant_aero.hpp"  // ReferenceGeometry
+#include "uavdyn/vocabulary/reference_geometry.hpp"
 #include "uavdyn/forces/force_component.hpp"
 #include "uavdyn/math/lookup_table.hpp"
 

@@ -21,7 +21,7 @@
 #include <utility>
 
 #include "uavdyn/core/error.hpp"
-#include "uavdyn/forces/constant_aero.hpp"  // ReferenceGeometry
+#include "uavdyn/vocabulary/reference_geometry.hpp"
 #include "uavdyn/forces/force_component.hpp"
 
 namespace uavdyn {

@@ -20,25 +20,21 @@
 #include <variant>
 #include <vector>
 
-#include "uavdyn/analysis/trim.hpp"
+#include "uavdyn/analysis/trim_spec.hpp"
 #include "uavdyn/dynamics/control_system.hpp"
 #include "uavdyn/dynamics/earth_model.hpp"
 #include "uavdyn/dynamics/initial_condition.hpp"
 #include "uavdyn/dynamics/mass_properties.hpp"
-#include "uavdyn/dynamics/model.hpp"
 #include "uavdyn/env/atmosphere.hpp"
 #include "uavdyn/env/discrete_gust.hpp"
 #include "uavdyn/env/gravity.hpp"
-#include "uavdyn/env/turbulence.hpp"
+#include "uavdyn/env/turbulence_model.hpp"
 #include "uavdyn/env/wind.hpp"
 // The parameters of the registered component kinds, for ComponentConfig::params<P>().
-#include "uavdyn/forces/beard_mclain_aero.hpp"
-#include "uavdyn/forces/constant_aero.hpp"
-#include "uavdyn/forces/propulsion.hpp"
-#include "uavdyn/forces/table_aero.hpp"
 #include "uavdyn/io/component_config.hpp"
 #include "uavdyn/sim/control_timeline.hpp"
-#include "uavdyn/sim/simulator.hpp"
+#include "uavdyn/sim/sim_settings.hpp"
+#include "uavdyn/vocabulary/reference_geometry.hpp"
 
 namespace uavdyn {
 

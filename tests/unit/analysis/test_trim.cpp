@@ -11,6 +11,9 @@
 #include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/math/types.hpp"
+#include "uavdyn/dynamics/model.hpp"
+#include "uavdyn/forces/propulsion.hpp"
+#include "uavdyn/forces/beard_mclain_aero.hpp"
 
 namespace uavdyn {
 namespace {

@@ -26,6 +26,11 @@
 #include "uavdyn/io/scenario_start.hpp"
 #include "allocation_counter.hpp"
 #include "temp_files.hpp"
+#include "uavdyn/dynamics/model.hpp"
+#include "uavdyn/forces/propulsion.hpp"
+#include "uavdyn/forces/table_aero.hpp"
+#include "uavdyn/forces/constant_aero.hpp"
+#include "uavdyn/forces/beard_mclain_aero.hpp"
 
 namespace uavdyn {
 namespace {

@@ -14,6 +14,11 @@
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/io/scenario.hpp"
 #include "uavdyn/io/scenario_text.hpp"
+#include "uavdyn/dynamics/model.hpp"
+#include "uavdyn/forces/propulsion.hpp"
+#include "uavdyn/forces/table_aero.hpp"
+#include "uavdyn/forces/constant_aero.hpp"
+#include "uavdyn/forces/beard_mclain_aero.hpp"
 
 namespace uavdyn {
 namespace {

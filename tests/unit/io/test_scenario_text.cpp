@@ -17,6 +17,8 @@
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/io/scenario.hpp"
 #include "uavdyn/io/scenario_text.hpp"
+#include "uavdyn/dynamics/model.hpp"
+#include "uavdyn/forces/constant_aero.hpp"
 
 namespace uavdyn {
 namespace {
