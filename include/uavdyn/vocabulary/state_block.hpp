@@ -33,8 +33,10 @@ enum class TrimRule {
 /// look up strings or do I/O; the name methods allocate and are for setup only.
 ///
 /// Order of evaluation in Model::calc_derivative: the flight condition (which reads the actuator,
-/// turbulence and gust states through their blocks), the forces, the rigid-body equations, then
-/// calc_state_derivative of every block with states, in layout order.
+/// turbulence and gust states through their blocks; the actuators and the turbulence write their
+/// rates in that same pass, which shares the mixed commands and the filter outputs), the forces,
+/// the rigid-body equations, then calc_state_derivative of every other block with states, in
+/// layout order.
 class StateBlock {
  public:
   virtual ~StateBlock() = default;
