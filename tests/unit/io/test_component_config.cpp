@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "uavdyn/assembly/build_model.hpp"
+#include "config_error.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/forces/constant_aero.hpp"
 #include "uavdyn/forces/propulsion.hpp"
@@ -32,21 +33,11 @@ ComponentConfig simple_propeller(const std::string& name) {
   return ComponentConfig("propulsion", "simple", p, &make_component<SimplePropeller, SimplePropellerParams>);
 }
 
-template <class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no ConfigError)";
-}
-
 TEST(ComponentConfig, AccessAsTheWrongTypeFailsNamingTheKindAndBothTypes) {
   const ComponentConfig aero = constant_aero(0.2);
   EXPECT_EQ(aero.params<ConstantAeroParams>().C_D, 0.2);
   EXPECT_FALSE(aero.holds<SimplePropellerParams>());
-  EXPECT_EQ(message_of([&] { (void)aero.params<SimplePropellerParams>(); }),
+  EXPECT_EQ(test::config_error_of([&] { (void)aero.params<SimplePropellerParams>(); }),
             "ComponentConfig: the aerodynamics model 'constant' holds uavdyn::ConstantAeroParams, not "
             "uavdyn::SimplePropellerParams");
   // A programming error: ConfigError is a std::logic_error (std::invalid_argument).
@@ -62,10 +53,10 @@ TEST(ComponentConfig, AnEmptyConfigHasNoModelAndRefusesEverything) {
   EXPECT_EQ(empty.model(), "");
   EXPECT_EQ(empty.name(), "");
   EXPECT_FALSE(empty.holds<ConstantAeroParams>());
-  EXPECT_EQ(message_of([&] { (void)empty.params<ConstantAeroParams>(); }),
+  EXPECT_EQ(test::config_error_of([&] { (void)empty.params<ConstantAeroParams>(); }),
             "ComponentConfig: empty (no model), asked for uavdyn::ConstantAeroParams");
-  EXPECT_EQ(message_of([&] { (void)empty.build(ReferenceGeometry{}); }), "ComponentConfig: empty (no model)");
-  EXPECT_EQ(message_of([&] { empty.validate("x"); }), "ComponentConfig: empty (no model)");
+  EXPECT_EQ(test::config_error_of([&] { (void)empty.build(ReferenceGeometry{}); }), "ComponentConfig: empty (no model)");
+  EXPECT_EQ(test::config_error_of([&] { empty.validate("x"); }), "ComponentConfig: empty (no model)");
 }
 
 TEST(ComponentConfig, CopiesAreDeep) {
@@ -90,7 +81,7 @@ TEST(ComponentConfig, BuildsItsComponentAndValidatesWithThePrefixGiven) {
   SimplePropellerParams bad;
   bad.k_motor = -1.0;
   const ComponentConfig bad_prop("propulsion", "simple", bad, &make_component<SimplePropeller, SimplePropellerParams>);
-  EXPECT_EQ(message_of([&] { bad_prop.validate("vehicle.propulsion[3]"); }),
+  EXPECT_EQ(test::config_error_of([&] { bad_prop.validate("vehicle.propulsion[3]"); }),
             "vehicle.propulsion[3].k_motor_mps = -1: must be finite and > 0");
 }
 
@@ -106,17 +97,17 @@ aerodynamics: {model: constant}
   s.vehicle = good;
   EXPECT_EQ(build_model(s).state_count(), 13);
   s.vehicle.aero = ComponentConfig();
-  EXPECT_EQ(message_of([&] { (void)build_model(s); }),
+  EXPECT_EQ(test::config_error_of([&] { (void)build_model(s); }),
             "vehicle.aerodynamics: missing (the vehicle has no aerodynamic model)");
   s.vehicle.aero = simple_propeller("p");
-  EXPECT_EQ(message_of([&] { (void)build_model(s); }),
+  EXPECT_EQ(test::config_error_of([&] { (void)build_model(s); }),
             "vehicle.aerodynamics: the propulsion model 'simple' is not an aerodynamic model");
   s.vehicle = good;
   s.vehicle.propulsion.push_back(constant_aero(0.0));
-  EXPECT_EQ(message_of([&] { (void)build_model(s); }),
+  EXPECT_EQ(test::config_error_of([&] { (void)build_model(s); }),
             "vehicle.propulsion[0]: the aerodynamics model 'constant' is not a propulsion model");
   s.vehicle.propulsion = {ComponentConfig()};
-  EXPECT_EQ(message_of([&] { (void)build_model(s); }),
+  EXPECT_EQ(test::config_error_of([&] { (void)build_model(s); }),
             "vehicle.propulsion[0]: missing (the unit has no propulsion model)");
 }
 

@@ -9,6 +9,7 @@
 #include <limits>
 #include <string>
 
+#include "config_error.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/dynamics/model.hpp"
 #include "uavdyn/sim/step_core.hpp"
@@ -29,15 +30,6 @@ StateVector thrown(const Model& m) {
   ic.velocity_kind = InitialCondition::Velocity::ned;
   ic.v_NB_N = Vec3(20.0, 0.0, -10.0);  // 10 m/s up
   return m.make_state(ic);
-}
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no ConfigError)";
 }
 
 TEST(StepCore, FollowsTheVacuumParabolaAndTakesTheDriversTimes) {
@@ -75,16 +67,16 @@ TEST(StepCoreHostileInput, RefusesAStepThatIsNotFiniteAndPositiveAndAStateOfTheW
   StepCore core(m, StepCoreSettings{});
   core.reset(thrown(m), 0.0, Controls{});
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(error_of([&] { core.step(nan, 0.01, Controls{}); }),
+  EXPECT_EQ(test::config_error_of([&] { core.step(nan, 0.01, Controls{}); }),
             "step core: h = nan s to t = 0.01 s: h must be finite and > 0, t finite");
-  EXPECT_EQ(error_of([&] { core.step(-0.01, 0.01, Controls{}); }),
+  EXPECT_EQ(test::config_error_of([&] { core.step(-0.01, 0.01, Controls{}); }),
             "step core: h = -0.01 s to t = 0.01 s: h must be finite and > 0, t finite");
-  EXPECT_EQ(error_of([&] { core.step(0.01, std::numeric_limits<double>::infinity(), Controls{}); }),
+  EXPECT_EQ(test::config_error_of([&] { core.step(0.01, std::numeric_limits<double>::infinity(), Controls{}); }),
             "step core: h = 0.01 s to t = inf s: h must be finite and > 0, t finite");
   EXPECT_EQ(core.steps(), 0);  // nothing taken
-  EXPECT_EQ(error_of([&] { core.reset(StateVector::Zero(12), 0.0, Controls{}); }),
+  EXPECT_EQ(test::config_error_of([&] { core.reset(StateVector::Zero(12), 0.0, Controls{}); }),
             "step core: the state has 12 entries, the model needs 13");
-  EXPECT_EQ(error_of([&] { core.reset(thrown(m), nan, Controls{}); }), "step core: t0_s = nan: must be finite");
+  EXPECT_EQ(test::config_error_of([&] { core.reset(thrown(m), nan, Controls{}); }), "step core: t0_s = nan: must be finite");
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 
 #include "allocation_counter.hpp"
 #include "uavdyn/assembly/build_model.hpp"
+#include "config_error.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/dynamics/control_system.hpp"
 #include "uavdyn/dynamics/model.hpp"
@@ -386,15 +387,6 @@ TEST(Stepper, RejectsBadSettingsAndStates) {
 // ---- hostile input (issue 13, class 3): every bad value is a ConfigError naming it, and leaves the
 // stepper as it was ----------------------------------------------------------------------------------
 
-std::string config_error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no ConfigError)";
-}
-
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -408,22 +400,22 @@ TEST(StepperHostileInput, NonFiniteControlsAreRejectedAndTheOldOnesKept) {
   stepper.set_controls(good);
   Controls bad = good;
   bad.throttle = kNaN;
-  EXPECT_EQ(config_error_of([&] { stepper.set_controls(bad); }),
+  EXPECT_EQ(test::config_error_of([&] { stepper.set_controls(bad); }),
             "stepper.controls.throttle = nan: must be finite and in [0, 1]");
   bad = good;
   bad.elevator = kInf;
-  EXPECT_EQ(config_error_of([&] { stepper.set_controls(bad); }),
+  EXPECT_EQ(test::config_error_of([&] { stepper.set_controls(bad); }),
             "stepper.controls.elevator_rad = inf: must be finite");
   bad = good;
   bad.aileron = -kInf;
-  EXPECT_EQ(config_error_of([&] { stepper.set_controls(bad); }),
+  EXPECT_EQ(test::config_error_of([&] { stepper.set_controls(bad); }),
             "stepper.controls.aileron_rad = -inf: must be finite");
   bad = good;
   bad.rudder = kNaN;
-  EXPECT_EQ(config_error_of([&] { stepper.set_controls(bad); }), "stepper.controls.rudder_rad = nan: must be finite");
+  EXPECT_EQ(test::config_error_of([&] { stepper.set_controls(bad); }), "stepper.controls.rudder_rad = nan: must be finite");
   bad = good;
   bad.flaps = kNaN;
-  EXPECT_EQ(config_error_of([&] { stepper.set_controls(bad); }), "stepper.controls.flaps_rad = nan: must be finite");
+  EXPECT_EQ(test::config_error_of([&] { stepper.set_controls(bad); }), "stepper.controls.flaps_rad = nan: must be finite");
   EXPECT_EQ(stepper.controls().throttle, 0.25);  // unchanged by the rejected calls
   EXPECT_TRUE(stepper.step());
   EXPECT_TRUE(stepper.x().allFinite());
@@ -435,7 +427,7 @@ TEST(StepperHostileInput, AThrottleOutsideZeroToOneIsRejectedAsTheScenarioReader
   Controls u;
   for (const double throttle : {2.0, -1.0, 1.0 + 1e-12, -1e-300}) {
     u.throttle = throttle;
-    EXPECT_NE(config_error_of([&] { stepper.set_controls(u); }).find("stepper.controls.throttle = "),
+    EXPECT_NE(test::config_error_of([&] { stepper.set_controls(u); }).find("stepper.controls.throttle = "),
               std::string::npos)
         << throttle;
   }
@@ -474,7 +466,7 @@ TEST(StepperHostileInput, AbsurdStepsAreRejected) {
   StepperSettings s;
   const auto error_for = [&](double step) {
     s.step = step;
-    return config_error_of([&] { Stepper st(model, x0, s); });
+    return test::config_error_of([&] { Stepper st(model, x0, s); });
   };
   EXPECT_EQ(error_for(kNaN), "stepper.step_s = nan: must be finite and > 0");
   EXPECT_EQ(error_for(-0.01), "stepper.step_s = -0.01: must be finite and > 0");
@@ -495,21 +487,21 @@ TEST(StepperHostileInput, ABadStateOrTimeNamesTheEntryAndKeepsTheRun) {
 
   StateVector bad = x0;
   bad[4] = kNaN;
-  EXPECT_EQ(config_error_of([&] { stepper.reset(bad); }), "stepper: state[4] (v_mps) = nan: must be finite");
+  EXPECT_EQ(test::config_error_of([&] { stepper.reset(bad); }), "stepper: state[4] (v_mps) = nan: must be finite");
   bad = x0;
   bad[0] = -kInf;
-  EXPECT_EQ(config_error_of([&] { stepper.reset(bad); }), "stepper: state[0] (north_m) = -inf: must be finite");
+  EXPECT_EQ(test::config_error_of([&] { stepper.reset(bad); }), "stepper: state[0] (north_m) = -inf: must be finite");
   bad = x0;
   bad.segment<4>(6).setZero();  // a zero quaternion: calc_R_from_q would make it the identity
-  EXPECT_EQ(config_error_of([&] { stepper.reset(bad); }),
+  EXPECT_EQ(test::config_error_of([&] { stepper.reset(bad); }),
             "stepper: state[6..9] (qw, qx, qy, qz) = [0, 0, 0, 0]: must be a unit quaternion, | |q| - 1 | <= 1e-06 "
             "(norm 0)");
   bad = x0;
   bad.segment<4>(6) *= 2.0;  // not a unit quaternion
-  EXPECT_NE(config_error_of([&] { stepper.reset(bad); }).find("must be a unit quaternion"), std::string::npos);
-  EXPECT_NE(config_error_of([&] { stepper.reset(x0, kNaN); }).find("stepper: t0_s = nan: must be finite"),
+  EXPECT_NE(test::config_error_of([&] { stepper.reset(bad); }).find("must be a unit quaternion"), std::string::npos);
+  EXPECT_NE(test::config_error_of([&] { stepper.reset(x0, kNaN); }).find("stepper: t0_s = nan: must be finite"),
             std::string::npos);
-  EXPECT_EQ(config_error_of([&] { stepper.reset(x0, 1e12); }),
+  EXPECT_EQ(test::config_error_of([&] { stepper.reset(x0, 1e12); }),
             "stepper: t0_s = 1000000000000: must be finite and in [-1000000000, 1000000000] s");
   // Every rejected reset left the run where it was.
   EXPECT_EQ(stepper.t(), t1);
