@@ -183,14 +183,18 @@ TEST(DavemlBadFiles, ALongChainOfDefinitionsCompiles) {
   // v0 = 1, v_k = v_(k-1) + 1, listed last to first: the order is found without deep recursion.
   constexpr int kN = 5000;
   std::string body;
+  // (append, not "v" + std::to_string(k): GCC 12 at -O3 warns a false -Wrestrict on the latter.)
+  const auto name = [](int k) { return std::string("v").append(std::to_string(k)); };
   for (int k = kN - 1; k > 0; --k) {
-    body += calc("v" + std::to_string(k), "<apply><plus/><ci>v" + std::to_string(k - 1) + "</ci><cn>1</cn></apply>");
+    const std::string sum =
+        std::string("<apply><plus/><ci>").append(name(k - 1)).append("</ci><cn>1</cn></apply>");
+    body += calc(name(k), sum);
   }
   body += "<variableDef varID=\"v0\" units=\"nd\" initialValue=\"1\"/>\n";
   const Program p = text::compile_text(body);
   ProgramData d = p.make_data();
   p.evaluate(d);
-  EXPECT_EQ(d.values[static_cast<std::size_t>(p.index("v" + std::to_string(kN - 1)))], kN);
+  EXPECT_EQ(d.values[static_cast<std::size_t>(p.index(name(kN - 1)))], kN);
 }
 
 }  // namespace
