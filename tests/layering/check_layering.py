@@ -2,7 +2,7 @@
 """Fails when a library header or source includes a header of a higher layer.
 
 The layers, lowest first (docs/architecture.md): core -> math -> frames -> env -> vocabulary ->
-forces / daveml -> dynamics -> sim / analysis / sensors / guidance / autopilot -> loop -> io -> assembly -> apps, python.
+forces / daveml -> dynamics -> sim / analysis / sensors / guidance / autopilot -> loop -> io -> assembly -> ensemble / verify -> apps, python.
 An area may include its own headers and those of the layers below it; the areas of layer 7 share it. Run: check_layering.py <source dir>.
 """
 import pathlib
@@ -11,7 +11,7 @@ import sys
 
 RANK = {"core": 0, "math": 1, "frames": 2, "env": 3, "vocabulary": 4, "forces": 5, "daveml": 5, "dynamics": 6,
         "sim": 7, "analysis": 7, "sensors": 7, "guidance": 7, "autopilot": 7, "loop": 8, "sitl": 8, "io": 9,
-        "assembly": 10, "ensemble": 11}
+        "assembly": 10, "ensemble": 11, "verify": 11}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"uavdyn/([a-z_]+)/')
 
 
