@@ -31,4 +31,8 @@ if(UAVDYN_BUILTIN_DATA_DIRS)
   set_property(SOURCE src/io/airframe_path.cpp DIRECTORY src APPEND PROPERTY COMPILE_DEFINITIONS
                UAVDYN_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/uavdyn"
                UAVDYN_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  # `uavdyn verify`'s data by the same rule (src/verify/verify_data.cpp, uavdyn/verify/verify_data.hpp).
+  set_property(SOURCE src/verify/verify_data.cpp DIRECTORY src APPEND PROPERTY COMPILE_DEFINITIONS
+               UAVDYN_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/uavdyn"
+               UAVDYN_SOURCE_ROOT_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -75,5 +75,7 @@ void register_import_command(CLI::App& app);
 /// autopilot: the autopilot's gains designed at a trim (cmd_autopilot.cpp).
 void register_autopilot_command(CLI::App& app);
 void register_sitl_command(CLI::App& app);
+/// verify: the reference checks that ship with uavdyn (cmd_verify.cpp).
+void register_verify_command(CLI::App& app);
 
 }  // namespace uavdyn::cli

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   uavdyn::cli::register_sitl_command(app);
   uavdyn::cli::register_performance_command(app);
   uavdyn::cli::register_import_command(app);
+  uavdyn::cli::register_verify_command(app);
   // Set after the commands are added: CLI11 copies a parent's footer into each new subcommand,
   // where "Run 'uavdyn COMMAND --help'" would end that command's own help.
   app.footer(
