@@ -10,6 +10,7 @@ them from there. The wheel holds:
   uavdyn/_uavdyn.<EXT_SUFFIX>          the extension
   uavdyn/_bin/uavdyn                   the C++ CLI, run by the console script `uavdyn` (_cli.py)
   uavdyn/data/airframes/*.yaml         the bundled airframes (UAVDYN_DATA_DIR, set by __init__.py)
+  uavdyn/data/verify/...               the data of `uavdyn verify` (cmake/uavdyn_verify_data.txt)
 Extra CMake arguments: UAVDYN_CMAKE_ARGS (split on spaces), e.g. "-DUAVDYN_WITH_MPI=OFF".
 """
 
@@ -41,8 +42,23 @@ def project_version() -> str:
 VERSION = project_version()
 
 
+def verify_data_files() -> list[tuple[Path, str]]:
+    """The files of `uavdyn verify` and their folders under data/verify, by the list that the CMake
+    install reads too (cmake/uavdyn_verify_data.txt: a glob relative to the root, then the folder)."""
+    files = []
+    for line in (ROOT / "cmake" / "uavdyn_verify_data.txt").read_text().splitlines():
+        if not line.strip() or line.startswith("#"):
+            continue
+        pattern, folder = line.split()
+        matched = sorted(ROOT.glob(pattern))
+        if not matched:
+            raise RuntimeError(f"cmake/uavdyn_verify_data.txt: '{pattern}' matches no file")
+        files += [(f, folder) for f in matched]
+    return files
+
+
 class BuildPy(build_py):
-    """The pure-Python files, plus the generated _version.py and the airframes as package data."""
+    """The pure-Python files, plus the generated _version.py, the airframes and the verify data as package data."""
 
     def run(self) -> None:
         super().run()
@@ -54,6 +70,11 @@ class BuildPy(build_py):
         airframes.mkdir(parents=True)
         for f in sorted((ROOT / "data" / "airframes").glob("*.yaml")):
             shutil.copy2(f, airframes / f.name)
+        verify = package / "data" / "verify"
+        shutil.rmtree(verify, ignore_errors=True)
+        for f, folder in verify_data_files():
+            (verify / folder).mkdir(parents=True, exist_ok=True)
+            shutil.copy2(f, verify / folder / f.name)
 
 
 class BuildWithCMake(build_ext):

@@ -2,7 +2,8 @@
 # packaging.deb: `cpack -G DEB` of a build, extracted with `dpkg-deb -x` into a temporary root (no
 # dpkg -i: nothing on this machine changes); then, against that root only, the find_package
 # consumer (tests/consumer/project) configures, builds and runs, the CLI runs on a bundled
-# airframe, and Debian's python3 imports the module (PYTHONPATH into the root).
+# airframe, `uavdyn verify` passes on the package's verify data, and Debian's python3 imports the
+# module (PYTHONPATH into the root).
 # Usage: deb.sh SOURCE_DIR BUILD_DIR WORK_DIR VERSION PREFIX LIBDIR CXX PYTHONDIR
 # (PYTHONDIR relative to PREFIX; empty when the build has no Python module)
 set -euo pipefail
@@ -31,6 +32,13 @@ done
 for f in "$src"/data/airframes/*.yaml; do
   cmp -s "$f" "$r/share/uavdyn/airframes/$(basename "$f")" || fail "the package lacks share/uavdyn/airframes/$(basename "$f")"
 done
+while read -r pattern folder; do  # `uavdyn verify`'s data, cmake/uavdyn_verify_data.txt
+  case $pattern in ''|'#'*) continue ;; esac
+  for f in $src/$pattern; do
+    cmp -s "$f" "$r/share/uavdyn/verify/$folder/$(basename "$f")" \
+      || fail "the package lacks share/uavdyn/verify/$folder/$(basename "$f")"
+  done
+done < "$src/cmake/uavdyn_verify_data.txt"
 grep -q "PACKAGE_VERSION \"$version\"" "$r/$libdir/cmake/uavdyn/uavdynConfigVersion.cmake" \
   || fail "uavdynConfigVersion.cmake does not say version $version"
 
@@ -56,6 +64,12 @@ case $msg in *"$prefix/share/uavdyn/airframes"*) ;; *) fail "the CLI does not lo
 UAVDYN_DATA_DIR=$r/share/uavdyn "$r/bin/uavdyn" trim aerosonde --airspeed-mps 25 > "$work/trim.txt" \
   || fail "uavdyn trim aerosonde failed with the package's airframes"
 echo "cli: the packaged uavdyn trims the packaged aerosonde"
+UAVDYN_DATA_DIR=$r/share/uavdyn "$r/bin/uavdyn" verify > "$work/verify.txt" \
+  || { cat "$work/verify.txt"; fail "uavdyn verify failed on the package's data"; }
+grep -q "^verify data (UAVDYN_DATA_DIR): $r/share/uavdyn/verify/nesc, $r/share/uavdyn/verify/reference\$" "$work/verify.txt" \
+  || { cat "$work/verify.txt"; fail "uavdyn verify did not read the package's data"; }
+tail -n 1 "$work/verify.txt"
+echo "cli: the packaged uavdyn verify passes on the packaged data"
 
 # The module, for Debian's python3.
 if [ -n "$pythondir" ]; then

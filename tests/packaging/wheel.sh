@@ -2,9 +2,9 @@
 # packaging.wheel: `pip wheel --no-build-isolation` of uavdyn with the module and the CLI of an
 # existing build (UAVDYN_CMAKE_BUILD_DIR, setup.py), offline; then the wheel is installed into a
 # fresh venv and used from a folder outside the source tree, with nothing of the build or the
-# source on the path: the versions agree, every bundled airframe is package data, the console
-# script `uavdyn` runs the CLI, and the Python tests pass against the installed package (so that a
-# file missing from the wheel fails here).
+# source on the path: the versions agree, every bundled airframe and verify file is package data,
+# the console script `uavdyn` runs the CLI (a trim, and `uavdyn verify` on the wheel's data), and the
+# Python tests pass against the installed package (so that a file missing from the wheel fails here).
 # Usage: wheel.sh SOURCE_DIR BUILD_DIR WORK_DIR VERSION PYTHON
 set -euo pipefail
 src=$1 build=$2 work=$3 version=$4 python=$5
@@ -15,6 +15,11 @@ mkdir -p "$work/src" "$work/outside"
 # The wheel is made from a copy of what setup.py reads, so that setuptools' build/ folder and
 # egg-info stay out of the source tree and no file left over from an earlier build gets in.
 cp -r "$src/pyproject.toml" "$src/setup.py" "$src/CMakeLists.txt" "$src/README.md" "$src/data" "$src/python" "$work/src/"
+# The verify data (cmake/uavdyn_verify_data.txt lists it; setup.py reads that list).
+mkdir -p "$work/src/cmake" "$work/src/examples" "$work/src/tests"
+cp "$src/cmake/uavdyn_verify_data.txt" "$work/src/cmake/"
+cp -r "$src/examples/nesc" "$work/src/examples/"
+cp -r "$src/tests/data" "$work/src/tests/"
 
 "$python" -m venv --system-site-packages "$work/build-venv"
 UAVDYN_CMAKE_BUILD_DIR=$build "$work/build-venv/bin/pip" wheel --no-build-isolation --no-deps --no-index \
@@ -49,6 +54,13 @@ got=$("$venv/bin/uavdyn" --version)
 for f in "$src"/data/airframes/*.yaml; do
   cmp -s "$f" "$site/data/airframes/$(basename "$f")" || fail "the wheel lacks data/airframes/$(basename "$f") (or differs)"
 done
+# Every file of `uavdyn verify` is package data (data/verify/<folder>, cmake/uavdyn_verify_data.txt).
+while read -r pattern folder; do
+  case $pattern in ''|'#'*) continue ;; esac
+  for f in $src/$pattern; do
+    cmp -s "$f" "$site/data/verify/$folder/$(basename "$f")" || fail "the wheel lacks data/verify/$folder/$(basename "$f")"
+  done
+done < "$src/cmake/uavdyn_verify_data.txt"
 for f in "$site/_uavdyn.pyi" "$site/py.typed" "$site/_bin/uavdyn"; do
   [ -f "$f" ] || fail "the wheel lacks $(basename "$f")"
 done
@@ -75,6 +87,19 @@ out=$("$venv/bin/uavdyn" trim aerosonde --airspeed-mps 25 --json) || fail "uavdy
 echo "$out" | "$venv/bin/python" -c 'import json, sys; d = json.load(sys.stdin); assert d["converged"] is True, d' \
   || fail "uavdyn trim aerosonde: not a converged trim: $out"
 echo "cli: uavdyn trim aerosonde converged"
+
+# uavdyn verify from here, on the wheel's own verify data (not the source tree's).
+"$venv/bin/uavdyn" verify --json > "$work/verify.json" || { cat "$work/verify.json"; fail "uavdyn verify failed on the wheel"; }
+"$venv/bin/python" - "$site" "$work/verify.json" <<'PY' || fail "uavdyn verify: not the wheel's data, or not all passed"
+import json, os, sys
+site, path = sys.argv[1], sys.argv[2]
+d = json.load(open(path))
+assert d["passed"] is True and d["failed"] == [], d["failed"]
+assert d["data_origin"] == "UAVDYN_DATA_DIR", d["data_origin"]
+assert d["reference_dir"] == os.path.join(site, "data", "verify", "reference"), d["reference_dir"]
+assert len(d["checks"]) >= 13, len(d["checks"])
+print(f"cli: uavdyn verify passed {len(d['checks'])} checks on the wheel's data")
+PY
 
 # Python tests against the installed package and its console script (the examples and the stub
 # they compare with come from the source tree, UAVDYN_SOURCE_DIR): a subset that touches every
