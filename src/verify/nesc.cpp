@@ -6,11 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <variant>
 
-#include "uavdyn/assembly/build_model.hpp"
+#include "uavdyn/assembly/scenario_flight.hpp"
 #include "uavdyn/core/error.hpp"
-#include "uavdyn/sim/log_columns.hpp"
+#include "uavdyn/sim/controller.hpp"
 #include "uavdyn/sim/simulator.hpp"
 #include "verify/internal/csv_table.hpp"
 #include "verify/internal/fold.hpp"
@@ -38,19 +39,21 @@ struct Log {
   SimResult result;
 };
 
+/// Flies `scenario` as `uavdyn sim` does (ScenarioFlight: its start, a trim if it asks for one, and
+/// its controller: the control timeline, or the closed loop).
 Log fly(const Scenario& scenario) {
-  const Model model = build_model(scenario);
+  const ScenarioFlight flight(scenario);
+  const std::unique_ptr<Controller> controller = flight.make_controller();
   Log log;
-  const std::vector<std::string> columns = log_column_names(model);
+  const std::vector<std::string> columns = flight.log_column_names(*controller);
   for (std::size_t i = 0; i < columns.size(); ++i) {
     log.column[columns[i]] = i;
   }
   std::vector<double> row(columns.size());
-  log.result = simulate(model, model.make_state(scenario.initial), scenario.simulation, {},
-                        [&](const FlightCondition& fc, const StateVector& x) {
-                          fill_log_row(model, fc, x, row.data());
-                          log.rows[std::lround(fc.t * 1000.0)] = row;
-                        });
+  log.result = flight.fly(*controller, [&](const FlightCondition& fc, const StateVector& x) {
+    flight.fill_log_row(*controller, fc, x, row.data());
+    log.rows[std::lround(fc.t * 1000.0)] = row;
+  });
   return log;
 }
 

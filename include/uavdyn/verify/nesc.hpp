@@ -84,9 +84,10 @@ struct NescComparison {
   std::map<std::string, double> worst_excess, worst_from_mean;
 };
 
-/// Flies `scenario` (twice: as given and with the tools' gas constant) and compares it with
-/// `samples`. A sample time the flight did not log, or a flight that does not complete, is a miss
-/// of its own (check.error says which). Throws ConfigError when the scenario's atmosphere is not
+/// Flies `scenario` as `uavdyn sim` does (assembly/scenario_flight.hpp: its start and its
+/// controller), twice: as given and with the tools' gas constant, and compares it with `samples`.
+/// A sample time the flight did not log, or a flight that does not complete, is reported in
+/// check.error (the check does not pass). Throws ConfigError when the scenario's atmosphere is not
 /// the U.S. 1976 standard one (every NESC case uses it).
 NescComparison compare_nesc(const NescCase& c, const Scenario& scenario, const std::vector<NescSample>& samples);
 
