@@ -23,21 +23,6 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/uavdynConfig.cmake
 # share/uavdyn folder, then the source tree's data/ folder (for the build tree), after the
 # environment variable UAVDYN_DATA_DIR (src/io/airframe_path.cpp, uavdyn/io/airframe_path.hpp).
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/uavdyn)
-# `uavdyn verify`'s data (the NESC scenarios and the reference digests): the files of
-# cmake/uavdyn_verify_data.txt, the one list that setup.py reads too, into share/uavdyn/verify.
-# (Globbed when CMake configures: a new file of a listed pattern needs a reconfigure.)
-file(STRINGS ${PROJECT_SOURCE_DIR}/cmake/uavdyn_verify_data.txt _verify_lines REGEX "^[^#]")
-foreach(_line IN LISTS _verify_lines)
-  string(REGEX MATCH "^([^ ]+) +([^ ]+)$" _ok "${_line}")
-  if(NOT _ok)
-    message(FATAL_ERROR "cmake/uavdyn_verify_data.txt: '${_line}': expected 'GLOB FOLDER'")
-  endif()
-  file(GLOB _verify_files ${PROJECT_SOURCE_DIR}/${CMAKE_MATCH_1})
-  if(NOT _verify_files)
-    message(FATAL_ERROR "cmake/uavdyn_verify_data.txt: '${CMAKE_MATCH_1}' matches no file")
-  endif()
-  install(FILES ${_verify_files} DESTINATION ${CMAKE_INSTALL_DATADIR}/uavdyn/verify/${CMAKE_MATCH_2})
-endforeach()
 # A wheel (setup.py) turns both off: it carries the airframes as package data and the Python
 # package points UAVDYN_DATA_DIR at them, so that a file missing from the wheel cannot be hidden by
 # the source tree it was built from.
@@ -51,3 +36,21 @@ if(UAVDYN_BUILTIN_DATA_DIRS)
                UAVDYN_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/uavdyn"
                UAVDYN_SOURCE_ROOT_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# `uavdyn verify`'s data (the NESC scenarios and the reference digests): the files of
+# cmake/uavdyn_verify_data.txt, the one list that setup.py reads too, into share/uavdyn/verify.
+# (Globbed when CMake configures: a new file of a listed pattern needs a reconfigure.)
+file(STRINGS ${PROJECT_SOURCE_DIR}/cmake/uavdyn_verify_data.txt _verify_lines REGEX "^[^#]")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cmake/uavdyn_verify_data.txt)
+foreach(_line IN LISTS _verify_lines)
+  string(REGEX MATCH "^([^ ]+) +([^ ]+)$" _ok "${_line}")
+  if(NOT _ok)
+    message(FATAL_ERROR "cmake/uavdyn_verify_data.txt: '${_line}': expected 'GLOB FOLDER'")
+  endif()
+  file(GLOB _verify_files ${PROJECT_SOURCE_DIR}/${CMAKE_MATCH_1})
+  if(NOT _verify_files)  # e.g. a source archive without tests/: `uavdyn verify` names what is missing
+    message(WARNING "cmake/uavdyn_verify_data.txt: '${CMAKE_MATCH_1}' matches no file: not installed")
+  else()
+    install(FILES ${_verify_files} DESTINATION ${CMAKE_INSTALL_DATADIR}/uavdyn/verify/${CMAKE_MATCH_2})
+  endif()
+endforeach()
