@@ -25,7 +25,7 @@ TEST(VerifyChecks, EveryNescCaseAndEveryTable) {
   const std::vector<std::string> all = ids(verify_checks());
   ASSERT_EQ(all.size(), nesc_cases().size() + 3);
   for (std::size_t i = 0; i < nesc_cases().size(); ++i) {
-    EXPECT_EQ(all[i], "nesc." + nesc_cases()[i].id);
+    EXPECT_EQ(all[i], std::string("nesc.") + nesc_cases()[i].id);
   }
   EXPECT_EQ(all[all.size() - 3], "atmosphere.us1976_pdas");
   EXPECT_EQ(all[all.size() - 2], "geodesy.wgs84_geographiclib");
