@@ -31,4 +31,26 @@ if(UAVDYN_BUILTIN_DATA_DIRS)
   set_property(SOURCE src/io/airframe_path.cpp DIRECTORY src APPEND PROPERTY COMPILE_DEFINITIONS
                UAVDYN_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/uavdyn"
                UAVDYN_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  # `uavdyn verify`'s data by the same rule (src/verify/verify_data.cpp, uavdyn/verify/verify_data.hpp).
+  set_property(SOURCE src/verify/verify_data.cpp DIRECTORY src APPEND PROPERTY COMPILE_DEFINITIONS
+               UAVDYN_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/uavdyn"
+               UAVDYN_SOURCE_ROOT_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# `uavdyn verify`'s data (the NESC scenarios and the reference digests): the files of
+# cmake/uavdyn_verify_data.txt, the one list that setup.py reads too, into share/uavdyn/verify.
+# (Globbed when CMake configures: a new file of a listed pattern needs a reconfigure.)
+file(STRINGS ${PROJECT_SOURCE_DIR}/cmake/uavdyn_verify_data.txt _verify_lines REGEX "^[^#]")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cmake/uavdyn_verify_data.txt)
+foreach(_line IN LISTS _verify_lines)
+  string(REGEX MATCH "^([^ ]+) +([^ ]+)$" _ok "${_line}")
+  if(NOT _ok)
+    message(FATAL_ERROR "cmake/uavdyn_verify_data.txt: '${_line}': expected 'GLOB FOLDER'")
+  endif()
+  file(GLOB _verify_files ${PROJECT_SOURCE_DIR}/${CMAKE_MATCH_1})
+  if(NOT _verify_files)  # e.g. a source archive without tests/: `uavdyn verify` names what is missing
+    message(WARNING "cmake/uavdyn_verify_data.txt: '${CMAKE_MATCH_1}' matches no file: not installed")
+  else()
+    install(FILES ${_verify_files} DESTINATION ${CMAKE_INSTALL_DATADIR}/uavdyn/verify/${CMAKE_MATCH_2})
+  endif()
+endforeach()
