@@ -66,8 +66,7 @@ double Guidance::waypoint_course(int i) const {
 
 void Guidance::set_line(const Vec3& r_N, const Vec3& q_N) {
   segment_.orbit = false;
-  segment_.r_N = r_N;
-  segment_.q_N = q_N;
+  segment_.line = make_straight_line(r_N, q_N);
 }
 
 void Guidance::set_orbit(const Vec3& c_N, double rho, int lambda) {
@@ -95,56 +94,80 @@ void Guidance::enter_leg(int i) {
     return;
   }
   set_line(w[i].p_N, leg_q(i));
+  set_leg_switching();
 }
 
-void Guidance::manage(const Vec3& p_N) {
+void Guidance::set_leg_switching() {
+  // What manage() checks on this leg, from the waypoints alone: computed once per leg.
+  LegSwitching& sw = switching_;
   const auto& w = params_.waypoints;
-  if (leg_ >= legs_) {
-    return;  // loitering
-  }
   const bool last = leg_ == legs_ - 1;
   const Vec3& w_end = w[leg_ + 1].p_N;
-  const Vec3 q = leg_qh(leg_);
+  sw.q = leg_qh(leg_);
+  sw.at_waypoint = true;
+  sw.n = sw.q;
   switch (params_.transition) {
     case Transition::straight: {
-      Vec3 n = last ? q : Vec3(q + leg_qh(leg_ + 1));
+      Vec3 n = last ? sw.q : Vec3(sw.q + leg_qh(leg_ + 1));
       if (n.norm() < 1e-9) {
-        n = q;
+        n = sw.q;
       }
-      if (in_half_plane(p_N, w_end, n)) {
-        enter_leg(leg_ + 1);
-      }
+      sw.n = n;
       return;
     }
     case Transition::fillet: {
       if (last) {
-        if (in_half_plane(p_N, w_end, q)) {
-          enter_leg(leg_ + 1);
-        }
         return;
       }
+      const Vec3 q = sw.q;
       const Vec3 q_next = leg_qh(leg_ + 1);
       const double cos_turn = q.dot(q_next);
       if (cos_turn > 1.0 - 1e-9) {  // straight on: no arc, switch at the waypoint
-        if (in_half_plane(p_N, w_end, q)) {
+        return;
+      }
+      sw.at_waypoint = false;
+      sw.q_next = q_next;
+      const double varrho = std::acos(std::fmax(-1.0, std::fmin(1.0, -cos_turn)));
+      const double R = turn_radius_;
+      sw.z1 = w_end - (R / std::tan(0.5 * varrho)) * q;
+      const Vec3 n = (q - q_next).normalized();
+      sw.lambda = q.x() * q_next.y() - q.y() * q_next.x() >= 0.0 ? 1 : -1;
+      sw.c_N = w_end - (R / std::sin(0.5 * varrho)) * n;
+      sw.z2 = w_end + (R / std::tan(0.5 * varrho)) * q_next;
+      return;
+    }
+    case Transition::dubins:
+      return;
+  }
+}
+
+void Guidance::manage(const Vec3& p_N) {
+  if (leg_ >= legs_) {
+    return;  // loitering
+  }
+  const Vec3& w_end = params_.waypoints[leg_ + 1].p_N;
+  const LegSwitching& sw = switching_;
+  switch (params_.transition) {
+    case Transition::straight:
+      if (in_half_plane(p_N, w_end, sw.n)) {
+        enter_leg(leg_ + 1);
+      }
+      return;
+    case Transition::fillet: {
+      if (sw.at_waypoint) {  // the last leg, or straight on
+        if (in_half_plane(p_N, w_end, sw.q)) {
           enter_leg(leg_ + 1);
         }
         return;
       }
-      const double varrho = std::acos(std::fmax(-1.0, std::fmin(1.0, -cos_turn)));
-      const double R = turn_radius_;
       if (phase_ == 0) {
-        const Vec3 z1 = w_end - (R / std::tan(0.5 * varrho)) * q;
-        if (in_half_plane(p_N, z1, q)) {
+        if (in_half_plane(p_N, sw.z1, sw.q)) {
           phase_ = 1;
-          const Vec3 n = (q - q_next).normalized();
-          const int lambda = q.x() * q_next.y() - q.y() * q_next.x() >= 0.0 ? 1 : -1;
-          set_orbit(w_end - (R / std::sin(0.5 * varrho)) * n, R, lambda);
+          set_orbit(sw.c_N, turn_radius_, sw.lambda);
         }
         return;
       }
-      const Vec3 z2 = w_end + (R / std::tan(0.5 * varrho)) * q_next;
-      if (in_half_plane(p_N, z2, q_next)) {
+      if (in_half_plane(p_N, sw.z2, sw.q_next)) {
         enter_leg(leg_ + 1);
       }
       return;
@@ -223,7 +246,7 @@ void Guidance::update(const GuidanceInput& in, GuidanceOutput& out) {
     const double speed = params_.wind_known ? in.groundspeed : in.airspeed;
     f = follow_orbit(segment_.c_N, segment_.rho, segment_.lambda, in.p_N, in.chi, speed, params_.gravity, params_.path);
   } else {
-    f = follow_line(segment_.r_N, segment_.q_N, in.p_N, in.chi, params_.path);
+    f = follow_line(segment_.line, in.p_N, in.chi, params_.path);
   }
   out.course = f.course;
   out.height = params_.origin_height - f.down;

@@ -14,6 +14,7 @@
 
 #include "uavdyn/guidance/dubins.hpp"
 #include "uavdyn/guidance/mission_params.hpp"
+#include "uavdyn/guidance/path_follower.hpp"
 #include "uavdyn/math/types.hpp"
 
 namespace uavdyn {
@@ -82,12 +83,25 @@ class Guidance {
   /// The segment being followed.
   struct Segment {
     bool orbit = false;
-    Vec3 r_N = Vec3::Zero(), q_N = Vec3::UnitX();  ///< line: a point and the unit direction
+    StraightLine line;        ///< line: a point, the unit direction and their constants
     Vec3 c_N = Vec3::Zero();                       ///< orbit: centre (its down is the commanded down)
     double rho = 1.0;
     int lambda = 1;
   };
 
+  /// What the path manager checks on the active leg (straight and fillet transitions), computed
+  /// from the waypoints once per leg (set_leg_switching) with the formulas that manage() used to
+  /// evaluate on every update.
+  struct LegSwitching {
+    Vec3 q = Vec3::UnitX();       ///< unit horizontal direction of the leg
+    Vec3 n = Vec3::UnitX();       ///< straight: the normal of the switching half-plane at the end waypoint
+    bool at_waypoint = true;      ///< fillet: no arc (the last leg, or straight on): switch at the end waypoint
+    Vec3 q_next = Vec3::UnitX();  ///< fillet: unit horizontal direction of the next leg
+    Vec3 z1 = Vec3::Zero();       ///< fillet: where the arc starts (half-plane normal q)
+    Vec3 z2 = Vec3::Zero();       ///< fillet: where the arc ends (half-plane normal q_next)
+    Vec3 c_N = Vec3::Zero();      ///< fillet: the arc's centre
+    int lambda = 1;               ///< fillet: the arc's direction (+1 clockwise)
+  };
   /// Direction of leg i, unit (3D) and unit horizontal.
   Vec3 leg_q(int i) const;
   Vec3 leg_qh(int i) const;
@@ -97,6 +111,8 @@ class Guidance {
   void enter_leg(int i);
   /// Checks the active phase's half-plane and advances the leg or phase; sets segment_.
   void manage(const Vec3& p_N);
+  /// Sets switching_ for the active leg (leg_ < legs_).
+  void set_leg_switching();
   void set_line(const Vec3& r_N, const Vec3& q_N);
   void set_orbit(const Vec3& c_N, double rho, int lambda);
 
@@ -106,6 +122,7 @@ class Guidance {
   int leg_ = 0;
   int phase_ = 0;
   Segment segment_;
+  LegSwitching switching_;
   DubinsPath dubins_;         ///< of the active leg (dubins transition)
   GuidanceOutput last_;       ///< for calc_outputs
 };

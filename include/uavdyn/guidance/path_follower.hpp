@@ -20,6 +20,29 @@ struct FollowerCommand {
 /// The angle a + 2 pi k closest to `ref` (rad): a unwrapped toward ref, in [ref - pi, ref + pi].
 double unwrap_toward(double a, double ref);
 
+/// A straight line through r_N with the unit direction q_N (NED), with what follow_line needs of
+/// it that does not change along the line, computed once (make_straight_line): the line's course
+/// atan2(q_e, q_n), its sine and cosine, the horizontal length of q and the horizontal unit normal
+/// n = (q_e, -q_n, 0) / that length.
+struct StraightLine {
+  Vec3 r_N = Vec3::Zero();        ///< a point of the line (m, N)
+  Vec3 q_N = Vec3::UnitX();       ///< unit direction (N)
+  double course = 0.0;            ///< atan2(q_e, q_n) (rad), in [-pi, pi]
+  double sin_course = 0.0;        ///< sin(course)
+  double cos_course = 1.0;        ///< cos(course)
+  double q_h = 1.0;               ///< hypot(q_n, q_e) (-)
+  Vec3 n_N = Vec3(0.0, -1.0, 0.0);  ///< (q_e / q_h, -q_n / q_h, 0)
+};
+
+/// The line through r_N with direction q_N (unit, not vertical) and its constants.
+StraightLine make_straight_line(const Vec3& r_N, const Vec3& q_N);
+
+/// follow_line on a line made once: the same result, bit for bit, as follow_line(line.r_N,
+/// line.q_N, ...), without the line's trigonometry on each call (the sine and cosine of the
+/// course are the line's own whenever the unwrapped course is the line's course itself, else
+/// they are computed).
+FollowerCommand follow_line(const StraightLine& line, const Vec3& p_N, double chi, const PathGains& gains);
+
 /// Straight line through r_N with direction q_N (unit, NED):
 /// chi_q = atan2(q_e, q_n) unwrapped toward chi; e_py = -sin(chi_q)(p_n - r_n) + cos(chi_q)(p_e - r_e);
 /// chi_c = chi_q - chi_inf (2/pi) atan(k_path e_py);
