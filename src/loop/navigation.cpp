@@ -1,6 +1,7 @@
 #include "uavdyn/loop/navigation.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "uavdyn/math/euler.hpp"
 
@@ -8,16 +9,29 @@ namespace uavdyn {
 
 namespace {
 
-/// The truth's part of both solutions.
-void fill_from_truth(const ControllerInput& truth, NavigationSolution& out) {
+/// Roll and pitch of R_NB as calc_euler_from_R_NB (math/euler.cpp) computes them, bit for bit
+/// (tested), without the yaw's atan2.
+void calc_roll_pitch(const Mat3& R, double& roll, double& pitch) {
+  const double cos_pitch = std::hypot(R(0, 0), R(1, 0));
+  pitch = std::atan2(-R(2, 0), cos_pitch);
+  roll = cos_pitch < kGimbalLockCosPitch ? 0.0 : wrap_pi(std::atan2(R(2, 1), R(2, 2)));
+}
+
+/// The truth's part of both solutions; psi only `with_heading` (NaN otherwise).
+void fill_from_truth(const ControllerInput& truth, bool with_heading, NavigationSolution& out) {
   const FlightCondition& fc = *truth.fc;
-  const EulerAngles e = calc_euler_from_R_NB(fc.R_NB);
   const Vec3& v = fc.v_NB_N;
   AutopilotInput& a = out.autopilot;
   a.t = truth.t;
-  a.phi = e.roll;
-  a.theta = e.pitch;
-  a.psi = e.yaw;
+  if (with_heading) {
+    const EulerAngles e = calc_euler_from_R_NB(fc.R_NB);
+    a.phi = e.roll;
+    a.theta = e.pitch;
+    a.psi = e.yaw;
+  } else {
+    calc_roll_pitch(fc.R_NB, a.phi, a.theta);
+    a.psi = std::numeric_limits<double>::quiet_NaN();
+  }
   a.chi = std::atan2(v.y(), v.x());
   a.p = fc.w_IB_B.x();
   a.q = fc.w_IB_B.y();
@@ -40,11 +54,11 @@ void fill_from_truth(const ControllerInput& truth, NavigationSolution& out) {
 
 void TruthNavigation::update(const ControllerInput& truth, const SensorReadings* readings, NavigationSolution& out) {
   (void)readings;
-  fill_from_truth(truth, out);
+  fill_from_truth(truth, heading_, out);
 }
 
 void SensorNavigation::update(const ControllerInput& truth, const SensorReadings* readings, NavigationSolution& out) {
-  fill_from_truth(truth, out);  // attitude and sideslip: no sensor measures them alone
+  fill_from_truth(truth, true, out);  // attitude and sideslip: no sensor measures them alone
   if (readings == nullptr) {
     return;
   }

@@ -30,7 +30,14 @@ class Navigation {
 /// and wind from the flight condition.
 class TruthNavigation : public Navigation {
  public:
+  /// @param heading whether to give the heading psi (the yaw's atan2 on every update); without
+  ///        it psi is NaN and roll and pitch are the same, bit for bit. The bundled autopilot
+  ///        reads no heading: the FlightLoop's default truth navigation has none.
+  explicit TruthNavigation(bool heading = true) : heading_(heading) {}
   void update(const ControllerInput& truth, const SensorReadings* readings, NavigationSolution& out) override;
+
+ private:
+  bool heading_ = true;
 };
 
 /// The sensors where they measure the quantity, with no estimator: body rates from the gyro,
