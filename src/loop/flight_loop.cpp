@@ -12,7 +12,7 @@ std::unique_ptr<Navigation> default_navigation(LoopInput input) {
   if (input == LoopInput::sensors) {
     return std::make_unique<SensorNavigation>();
   }
-  return std::make_unique<TruthNavigation>();
+  return std::make_unique<TruthNavigation>(false);  // the Autopilot reads no heading
 }
 
 void append(std::vector<std::string>& names, const std::vector<std::string>& more) {
@@ -92,8 +92,14 @@ void FlightLoop::run_autopilot(const ControllerInput& in) {
 
 void FlightLoop::update(const ControllerInput& in, Controls& u) {
   if (sensors_) {
-    // The accelerometer feels the forces of the controls held over the step that just ended.
-    calc_sensor_truth(model_, in.t, *in.x, held_, *in.fc, truth_);
+    // The accelerometer feels the forces of the controls held over the step that just ended: the
+    // wrench only when it samples, the angular acceleration only off the CG.
+    if (sensors_->reads_forces(in.t)) {
+      calc_sensor_truth(model_, in.t, *in.x, held_, *in.fc, truth_, sensors_->reads_angular_acceleration());
+    } else {
+      truth_.t = in.t;
+      truth_.fc = in.fc;
+    }
     sensors_->sample(truth_);
   }
   if (!autopilot_) {

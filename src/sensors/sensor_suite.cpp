@@ -288,12 +288,14 @@ void SensorSuite::Impl::sample_all(const SensorTruth& truth, bool first) {
 }
 
 void calc_sensor_truth(const Model& model, double t, const StateVector& x, const Controls& u, const FlightCondition& fc,
-                       SensorTruth& out) {
+                       SensorTruth& out, bool angular_acceleration) {
   const Wrench w = model.calc_total_wrench(fc, u, x);
   out.t = t;
   out.fc = &fc;
   out.specific_force_B = w.F_B * model.body().inverse_mass();
-  out.w_dot_IB_B = model.body().calc_w_dot(fc.w_IB_B, w.M_B);
+  if (angular_acceleration) {
+    out.w_dot_IB_B = model.body().calc_w_dot(fc.w_IB_B, w.M_B);
+  }
 }
 
 SensorSuite::SensorSuite(const SensorSuiteParams& params, const Model& model)
@@ -329,6 +331,14 @@ void SensorSuite::sample(const SensorTruth& truth) {
   if (truth.fc != nullptr) {
     impl_->sample_all(truth, false);
   }
+}
+
+bool SensorSuite::reads_forces(double t) const {
+  return impl_->params.accelerometer.enabled && impl_->accel.clock.is_due(t);
+}
+
+bool SensorSuite::reads_angular_acceleration() const {
+  return impl_->params.accelerometer.enabled && !impl_->accel_at_cg;
 }
 
 const SensorReadings& SensorSuite::readings() const { return impl_->readings; }

@@ -33,10 +33,11 @@ struct SensorTruth {
 };
 
 /// Fills `out` at (t, x) with the controls u held over the step that ended at x (the forces the
-/// accelerometer feels): fc must be the full flight condition of (t, x, u). One derivative
-/// evaluation; no allocation.
+/// accelerometer feels): fc must be the full flight condition of (t, x, u). One wrench
+/// evaluation; no allocation. Without `angular_acceleration` w_dot_IB_B is left as it was (a
+/// suite whose accelerometer sits at the CG does not read it: SensorSuite::reads_angular_acceleration).
 void calc_sensor_truth(const Model& model, double t, const StateVector& x, const Controls& u,
-                       const FlightCondition& fc, SensorTruth& out);
+                       const FlightCondition& fc, SensorTruth& out, bool angular_acceleration = true);
 
 /// The latest reading of every sensor (held between its samples). Units in the names.
 struct SensorReadings {
@@ -74,6 +75,13 @@ class SensorSuite {
   /// Samples every sensor whose sample time has come (t >= its next sample time) from `truth`;
   /// the others keep their last reading.
   void sample(const SensorTruth& truth);
+  /// Whether sample() at t reads the truth's accelerations (specific_force_B, and w_dot_IB_B when
+  /// reads_angular_acceleration()): the accelerometer is fitted and due at t. When false, a
+  /// SensorTruth with only t and fc set samples the same readings, so a caller may skip
+  /// calc_sensor_truth's wrench.
+  bool reads_forces(double t) const;
+  /// Whether the accelerometer reads w_dot_IB_B (it is fitted off the CG: the lever-arm terms).
+  bool reads_angular_acceleration() const;
   const SensorReadings& readings() const;
 
   /// Log columns: every reading, with units ("accel_x_mps2", ..., "gps_course_deg").
