@@ -5,8 +5,11 @@
 namespace uavdyn {
 
 double unwrap_toward(double a, double ref) {
-  // a + 2 pi k with k the nearest integer to (ref - a) / (2 pi): within pi of ref.
-  return a + 2.0 * kPi * std::round((ref - a) / (2.0 * kPi));
+  // a + 2 pi k with k the nearest integer to (ref - a) / (2 pi): within pi of ref. Below half a
+  // turn k is the zero of the turns' sign that std::round returns, without the call.
+  const double turns = (ref - a) / (2.0 * kPi);
+  const double k = std::abs(turns) < 0.5 ? std::copysign(0.0, turns) : std::round(turns);
+  return a + 2.0 * kPi * k;
 }
 
 StraightLine make_straight_line(const Vec3& r_N, const Vec3& q_N) {
@@ -36,7 +39,7 @@ FollowerCommand follow_line(const StraightLine& line, const Vec3& p_N, double ch
   // n = q x k / |q x k|, k = down unit vector); its horizontal length is the distance along the line.
   const Vec3& n_N = line.n_N;
   const Vec3 s_N = e_N - e_N.dot(n_N) * n_N;
-  out.down = line.r_N.z() + std::hypot(s_N.x(), s_N.y()) * line.q_N.z() / line.q_h;
+  out.down = line.r_N.z() + std::sqrt(s_N.x() * s_N.x() + s_N.y() * s_N.y()) * line.q_N.z() / line.q_h;
   out.roll_ff = 0.0;
   return out;
 }

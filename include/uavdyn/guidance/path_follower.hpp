@@ -40,7 +40,8 @@ StraightLine make_straight_line(const Vec3& r_N, const Vec3& q_N);
 /// follow_line on a line made once: the same result, bit for bit, as follow_line(line.r_N,
 /// line.q_N, ...), without the line's trigonometry on each call (the sine and cosine of the
 /// course are the line's own whenever the unwrapped course is the line's course itself, else
-/// they are computed).
+/// they are computed). The horizontal length of s is sqrt(s_n^2 + s_e^2) (within an ulp of hypot:
+/// s is at most the distance to the line's point, no overflow).
 FollowerCommand follow_line(const StraightLine& line, const Vec3& p_N, double chi, const PathGains& gains);
 
 /// Straight line through r_N with direction q_N (unit, NED):

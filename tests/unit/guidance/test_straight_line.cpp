@@ -1,6 +1,7 @@
 // follow_line on a StraightLine made once (guidance/path_follower.hpp) against the line's formulas
 // evaluated from r_N and q_N on every call, as follow_line did before the line's constants were
-// kept (B&M eq. 10.5 and algorithm 3): the same doubles, bit for bit, on lines in every
+// kept (B&M eq. 10.5 and algorithm 3; the length of s as sqrt(s_n^2 + s_e^2), which replaced
+// hypot there): the same doubles, bit for bit, on lines in every
 // direction, climbing and descending, and with courses several turns away (where the course is
 // unwrapped by 2 pi k and its sine and cosine are computed, not the line's own).
 #include <gtest/gtest.h>
@@ -32,7 +33,7 @@ FollowerCommand reference(const Vec3& r_N, const Vec3& q_N, const Vec3& p_N, dou
   const double q_h = std::hypot(q_N.x(), q_N.y());
   const Vec3 n_N(q_N.y() / q_h, -q_N.x() / q_h, 0.0);
   const Vec3 s_N = e_N - e_N.dot(n_N) * n_N;
-  out.down = r_N.z() + std::hypot(s_N.x(), s_N.y()) * q_N.z() / q_h;
+  out.down = r_N.z() + std::sqrt(s_N.x() * s_N.x() + s_N.y() * s_N.y()) * q_N.z() / q_h;
   return out;
 }
 
@@ -78,6 +79,25 @@ TEST(StraightLine, FollowsBitForBitAsTheFormulasFromTheLineOnEveryCall) {
     unwrapped += unwrap_toward(line.course, chi) != line.course ? 1 : 0;
   }
   EXPECT_GT(unwrapped, 500);  // both branches were exercised
+}
+
+TEST(UnwrapToward, IsTheRoundFormulaBitForBit) {
+  // a + 2 pi round((ref - a) / (2 pi)), std::round's zeros of either sign included.
+  const auto formula = [](double a, double ref) { return a + 2.0 * kPi * std::round((ref - a) / (2.0 * kPi)); };
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> angle(-20.0, 20.0);
+  for (int i = 0; i < 100000; ++i) {
+    const double a = angle(rng), ref = i % 2 == 0 ? a + 0.999 * kPi * (angle(rng) / 20.0) : angle(rng);
+    const double u = unwrap_toward(a, ref), f = formula(a, ref);
+    ASSERT_EQ(u, f) << a << " " << ref;
+    ASSERT_EQ(std::signbit(u), std::signbit(f)) << a << " " << ref;
+  }
+  for (const double a : {0.0, -0.0, kPi, -kPi}) {
+    for (const double ref : {0.0, -0.0, 1e-300, -1e-300, kPi, -kPi, 3.0 * kPi, -3.0 * kPi}) {
+      EXPECT_EQ(unwrap_toward(a, ref), formula(a, ref)) << a << " " << ref;
+      EXPECT_EQ(std::signbit(unwrap_toward(a, ref)), std::signbit(formula(a, ref))) << a << " " << ref;
+    }
+  }
 }
 
 }  // namespace
