@@ -12,7 +12,7 @@ std::unique_ptr<Navigation> default_navigation(LoopInput input) {
   if (input == LoopInput::sensors) {
     return std::make_unique<SensorNavigation>();
   }
-  return std::make_unique<TruthNavigation>(false);  // the Autopilot reads no heading
+  return std::make_unique<TruthNavigation>(TruthNavigationMode::autopilot);
 }
 
 void append(std::vector<std::string>& names, const std::vector<std::string>& more) {

@@ -3,43 +3,50 @@
 #include <cmath>
 #include <limits>
 
+#include "loop/internal/fast_atan2.hpp"
 #include "uavdyn/math/euler.hpp"
 
 namespace uavdyn {
 
 namespace {
 
-/// Roll and pitch of R_NB as calc_euler_from_R_NB (math/euler.cpp) computes them, bit for bit
-/// (tested), without the yaw's atan2.
-void calc_roll_pitch(const Mat3& R, double& roll, double& pitch) {
-  const double cos_pitch = std::hypot(R(0, 0), R(1, 0));
-  pitch = std::atan2(-R(2, 0), cos_pitch);
-  roll = cos_pitch < kGimbalLockCosPitch ? 0.0 : wrap_pi(std::atan2(R(2, 1), R(2, 2)));
+/// The angles and the ground speed of TruthNavigationMode::exact.
+void fill_angles_exact(const FlightCondition& fc, AutopilotInput& a) {
+  const EulerAngles e = calc_euler_from_R_NB(fc.R_NB);
+  const Vec3& v = fc.v_NB_N;
+  a.phi = e.roll;
+  a.theta = e.pitch;
+  a.psi = e.yaw;
+  a.chi = std::atan2(v.y(), v.x());
+  a.groundspeed = std::hypot(v.x(), v.y());
 }
 
-/// The truth's part of both solutions; psi only `with_heading` (NaN otherwise).
-void fill_from_truth(const ControllerInput& truth, bool with_heading, NavigationSolution& out) {
+/// Those of TruthNavigationMode::autopilot: calc_euler_from_R_NB's roll and pitch (gimbal lock
+/// included) without the yaw, with fast_atan2 and sqrt for atan2 and hypot.
+void fill_angles_fast(const FlightCondition& fc, AutopilotInput& a) {
+  const Mat3& R = fc.R_NB;
+  const Vec3& v = fc.v_NB_N;
+  const double cos_pitch = std::sqrt(R(0, 0) * R(0, 0) + R(1, 0) * R(1, 0));
+  a.theta = loop_detail::fast_atan2(-R(2, 0), cos_pitch);
+  const double roll = loop_detail::fast_atan2(R(2, 1), R(2, 2));  // in [-pi, pi]: wrap_pi moves -pi only
+  a.phi = cos_pitch < kGimbalLockCosPitch ? 0.0 : (roll > -kPi ? roll : wrap_pi(roll));
+  a.psi = std::numeric_limits<double>::quiet_NaN();
+  a.chi = loop_detail::fast_atan2(v.y(), v.x());
+  a.groundspeed = std::sqrt(v.x() * v.x() + v.y() * v.y());
+}
+
+/// The truth's part of both solutions but the angles and the ground speed (set before).
+inline void fill_from_truth(const ControllerInput& truth, NavigationSolution& out) {
   const FlightCondition& fc = *truth.fc;
   const Vec3& v = fc.v_NB_N;
   AutopilotInput& a = out.autopilot;
   a.t = truth.t;
-  if (with_heading) {
-    const EulerAngles e = calc_euler_from_R_NB(fc.R_NB);
-    a.phi = e.roll;
-    a.theta = e.pitch;
-    a.psi = e.yaw;
-  } else {
-    calc_roll_pitch(fc.R_NB, a.phi, a.theta);
-    a.psi = std::numeric_limits<double>::quiet_NaN();
-  }
-  a.chi = std::atan2(v.y(), v.x());
   a.p = fc.w_IB_B.x();
   a.q = fc.w_IB_B.y();
   a.r = fc.w_IB_B.z();
   a.h = fc.geo.h;
   a.airspeed = fc.air.airspeed;
   a.beta = fc.air.beta;
-  a.groundspeed = std::hypot(v.x(), v.y());
   a.h_dot = -v.z();
   GuidanceInput& g = out.guidance;
   g.t = truth.t;
@@ -54,11 +61,17 @@ void fill_from_truth(const ControllerInput& truth, bool with_heading, Navigation
 
 void TruthNavigation::update(const ControllerInput& truth, const SensorReadings* readings, NavigationSolution& out) {
   (void)readings;
-  fill_from_truth(truth, heading_, out);
+  if (mode_ == TruthNavigationMode::autopilot) {
+    fill_angles_fast(*truth.fc, out.autopilot);
+  } else {
+    fill_angles_exact(*truth.fc, out.autopilot);
+  }
+  fill_from_truth(truth, out);
 }
 
 void SensorNavigation::update(const ControllerInput& truth, const SensorReadings* readings, NavigationSolution& out) {
-  fill_from_truth(truth, true, out);  // attitude and sideslip: no sensor measures them alone
+  fill_angles_exact(*truth.fc, out.autopilot);
+  fill_from_truth(truth, out);  // attitude and sideslip: no sensor measures them alone
   if (readings == nullptr) {
     return;
   }

@@ -26,18 +26,27 @@ class Navigation {
   virtual void update(const ControllerInput& truth, const SensorReadings* readings, NavigationSolution& out) = 0;
 };
 
+/// What TruthNavigation computes.
+enum class TruthNavigationMode {
+  /// Every field: the attitude from calc_euler_from_R_NB, the course std::atan2(v_E, v_N), the
+  /// ground speed std::hypot(v_N, v_E).
+  exact,
+  /// What the bundled Autopilot reads, at about half the cost: no heading (psi is NaN); roll,
+  /// pitch and course from an atan2 within 4 ulp of std::atan2 (src/loop/internal/fast_atan2.hpp)
+  /// and the horizontal lengths as sqrt(a^2 + b^2) (within an ulp of hypot): the exact mode's
+  /// values to a few ulp (tested). The FlightLoop's default truth navigation.
+  autopilot,
+};
+
 /// The true state: attitude, rates, height, airspeed, sideslip, course and ground speed, position
 /// and wind from the flight condition.
 class TruthNavigation : public Navigation {
  public:
-  /// @param heading whether to give the heading psi (the yaw's atan2 on every update); without
-  ///        it psi is NaN and roll and pitch are the same, bit for bit. The bundled autopilot
-  ///        reads no heading: the FlightLoop's default truth navigation has none.
-  explicit TruthNavigation(bool heading = true) : heading_(heading) {}
+  explicit TruthNavigation(TruthNavigationMode mode = TruthNavigationMode::exact) : mode_(mode) {}
   void update(const ControllerInput& truth, const SensorReadings* readings, NavigationSolution& out) override;
 
  private:
-  bool heading_ = true;
+  TruthNavigationMode mode_ = TruthNavigationMode::exact;
 };
 
 /// The sensors where they measure the quantity, with no estimator: body rates from the gyro,
