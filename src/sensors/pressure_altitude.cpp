@@ -42,7 +42,9 @@ double PressureAltitude::calc_height(double p) const {
   const Us1976Layer& l = layers_[b];
   double H = 0.0;
   if (l.lapse_rate != 0.0) {
-    const double T = l.base_temperature * std::pow(p / l.base_pressure, -l.lapse_rate / kHydrostatic);
+    // (p / p_b)^c as exp(c ln(p / p_b)): the same to about an ulp (c ln(p / p_b) is small near
+    // the layer's base), at about two thirds of pow's cost on every sample.
+    const double T = l.base_temperature * std::exp(-l.lapse_rate / kHydrostatic * std::log(p / l.base_pressure));
     H = l.base_geopotential_altitude + (T - l.base_temperature) / l.lapse_rate;
   } else {
     H = l.base_geopotential_altitude - l.base_temperature / kHydrostatic * std::log(p / l.base_pressure);

@@ -47,7 +47,8 @@ class SensorNoise {
  public:
   explicit SensorNoise(std::uint64_t seed = 0) : state_(seed), table_(&ziggurat_table()) {}
 
-  double normal() {
+  /// Always inlined: a call costs a third of the draw's fast path.
+  [[gnu::always_inline]] double normal() {
     const std::uint64_t w = next();
     const auto layer = static_cast<unsigned>(w & 0xFFU);
     const double x = static_cast<double>(w >> 11) * 0x1.0p-53 * table_->x[layer];
