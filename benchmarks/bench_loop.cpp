@@ -6,6 +6,22 @@
 //   closed_sensors: the FlightLoop with the bundled MEMS sensors logged (their sampling each step)
 //   sensors_input:  the FlightLoop reading the sensors (gyro, baro, pitot, GPS)
 // Items are steps: steps per second of what simulate() does per step, without the log.
+//
+// Issue 15's target: the closed loop with sensors at most 25 % over the open loop. Instructions
+// per step (the step core's step plus the controller's update, inclusive; callgrind 3.19, GCC 12
+// -O3 with LTO, x86-64), from
+//   valgrind --tool=callgrind bench_loop --benchmark_filter='BM_MissionStep/variant:N$' \
+//     --benchmark_min_time=0.2
+//   callgrind_annotate --inclusive=yes --tree=calling --threshold=100
+// divided by the calls of StepCore::step:
+//   variant           before (7a98f8d)   after     over open
+//   open                  9,361         9,361
+//   closed               10,998        10,125     +17.5 % -> +8.2 %
+//   closed_sensors       12,644        11,675     +35.1 % -> +24.7 %
+//   sensors_input        12,729        12,221     +36.0 % -> +30.5 %
+// closed_sensors' FlightLoop::update, before -> after: sensor sampling 1,041 -> 1,002, the sensor
+// truth's wrench 586 -> 518, truth navigation 750 -> 284, guidance 627 -> 219, the autopilot and the
+// loop 292 -> 302 (docs/models.md, "The closed loop's step at lower cost").
 #include <benchmark/benchmark.h>
 
 #include <memory>
