@@ -186,11 +186,12 @@ void bind_loop(py::module_& m) {
   py::class_<AutopilotInput>(m, "AutopilotInput",
                              "What the autopilot measures (uavdyn::AutopilotInput): time (s), 3-2-1 Euler angles "
                              "and course (rad), body rates relative to inertial space in B (rad/s), height above "
-                             "the ellipsoid (m), airspeed and ground speed (m/s), sideslip (rad). Every value "
+                             "the ellipsoid (m), airspeed and ground speed (m/s), sideslip (rad), climb rate (m/s, "
+                             "read by TECS). Every value "
                              "must be finite: ConfigError otherwise, on construction and on assignment. "
                              "Stepper.navigation() makes one from the true state.")
       .def(py::init([](double t, double phi, double theta, double psi, double chi, double p, double q, double r,
-                       double h, double airspeed, double beta, double groundspeed) {
+                       double h, double airspeed, double beta, double groundspeed, double h_dot) {
              AutopilotInput in;
              in.t = finite(t, kAI, "t_s");
              in.phi = finite(phi, kAI, "phi_rad");
@@ -204,12 +205,13 @@ void bind_loop(py::module_& m) {
              in.airspeed = finite(airspeed, kAI, "airspeed_mps");
              in.beta = finite(beta, kAI, "beta_rad");
              in.groundspeed = finite(groundspeed, kAI, "groundspeed_mps");
+             in.h_dot = finite(h_dot, kAI, "h_dot_mps");
              return in;
            }),
            py::kw_only(), py::arg("t_s") = 0.0, py::arg("phi_rad") = 0.0, py::arg("theta_rad") = 0.0,
            py::arg("psi_rad") = 0.0, py::arg("chi_rad") = 0.0, py::arg("p_radps") = 0.0, py::arg("q_radps") = 0.0,
            py::arg("r_radps") = 0.0, py::arg("h_m") = 0.0, py::arg("airspeed_mps") = 0.0, py::arg("beta_rad") = 0.0,
-           py::arg("groundspeed_mps") = 0.0)
+           py::arg("groundspeed_mps") = 0.0, py::arg("h_dot_mps") = 0.0)
 #define UAVDYN_FIELD(member, name, doc)                       \
   def_property(                                               \
       name, [](const AutopilotInput& s) { return s.member; }, \
@@ -226,6 +228,7 @@ void bind_loop(py::module_& m) {
       .UAVDYN_FIELD(airspeed, "airspeed_mps", "airspeed V_a (m/s)")
       .UAVDYN_FIELD(beta, "beta_rad", "sideslip (rad); read by the sideslip loop only")
       .UAVDYN_FIELD(groundspeed, "groundspeed_mps", "horizontal ground speed V_g (m/s)")
+      .UAVDYN_FIELD(h_dot, "h_dot_mps", "climb rate dh/dt = -v_down (m/s); read by TECS only")
 #undef UAVDYN_FIELD
       .def("__repr__", [](const AutopilotInput& s) {
         return fmt::format("AutopilotInput(t_s={}, phi_rad={}, theta_rad={}, chi_rad={}, h_m={}, airspeed_mps={})", s.t,

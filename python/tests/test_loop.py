@@ -80,6 +80,43 @@ def test_navigation_is_the_true_state(mission):
     assert np.array_equal(g.p_N_m, fc.p_NoBo_N_m) and np.array_equal(g.wind_N_mps, fc.v_NA_N_mps)
 
 
+AUTOPILOT_INPUT_FIELDS = ("t_s", "phi_rad", "theta_rad", "psi_rad", "chi_rad", "p_radps", "q_radps", "r_radps", "h_m",
+                          "airspeed_mps", "beta_rad", "groundspeed_mps", "h_dot_mps")
+
+
+def test_the_climb_rate_reaches_tecs_from_python(tmp_path):
+    text = MISSION.read_text()
+    assert "autopilot:\n  rate_hz: 100\n" in text
+    path = tmp_path / "tecs_mission.yaml"
+    path.write_text(text.replace("autopilot:\n  rate_hz: 100\n", "autopilot:\n  rate_hz: 100\n  longitudinal: tecs\n"))
+    sc = uavdyn.load_scenario(path)
+    sim = uavdyn.Stepper(sc)
+    sim.step(50)
+    ap, _ = sim.navigation()
+    assert ap.h_dot_mps == -sim.flight_condition.v_NB_N_mps[2] != 0.0
+    copy = uavdyn.AutopilotInput(**{name: getattr(ap, name) for name in AUTOPILOT_INPUT_FIELDS})
+    assert copy.h_dot_mps == ap.h_dot_mps
+    cmd = uavdyn.AutopilotCommands(course_rad=ap.chi_rad, height_m=ap.h_m + 20.0, airspeed_mps=25.0)
+
+    def controls(inputs: uavdyn.AutopilotInput) -> uavdyn.Controls:
+        autopilot = uavdyn.Autopilot(sc)
+        autopilot.reset(ap, sim.controls)
+        return autopilot.update(inputs, cmd)
+
+    # TECS reads the climb rate given in Python: the copy's controls are the navigation's, and
+    # another climb rate (the energy rate E_dot = h_dot / Va + ...) moves the pitch and throttle.
+    assert controls(copy) == controls(ap)
+    copy.h_dot_mps = ap.h_dot_mps + 1.0
+    other = controls(copy)
+    same = controls(ap)
+    assert (other.elevator_rad, other.throttle) != (same.elevator_rad, same.throttle)
+    with pytest.raises(uavdyn.ConfigError, match=r"AutopilotInput.h_dot_mps = nan: must be finite"):
+        uavdyn.AutopilotInput(h_dot_mps=float("nan"))
+    with pytest.raises(uavdyn.ConfigError, match=r"AutopilotInput.h_dot_mps = inf: must be finite"):
+        copy.h_dot_mps = math.inf
+    assert copy.h_dot_mps == ap.h_dot_mps + 1.0
+
+
 def fly_bundled_loop_in_python(scenario: uavdyn.Scenario, steps: int):
     """The scenario's own loop (autopilot at 100 Hz = every RK4 step) closed in Python, logged as
     uavdyn sim logs (the state at each output time with the loop's outputs of the last sample)."""

@@ -425,10 +425,11 @@ class AutopilotInput:
     airspeed_mps: float
     beta_rad: float
     groundspeed_mps: float
+    h_dot_mps: float
     def __init__(self, *, t_s: float = 0.0, phi_rad: float = 0.0, theta_rad: float = 0.0, psi_rad: float = 0.0,
                  chi_rad: float = 0.0, p_radps: float = 0.0, q_radps: float = 0.0, r_radps: float = 0.0,
                  h_m: float = 0.0, airspeed_mps: float = 0.0, beta_rad: float = 0.0,
-                 groundspeed_mps: float = 0.0) -> None: ...
+                 groundspeed_mps: float = 0.0, h_dot_mps: float = 0.0) -> None: ...
 
 class AutopilotCommands:
     """What the autopilot holds (uavdyn::AutopilotCommands): rad, m, m/s; every value finite."""
