@@ -295,8 +295,13 @@ ComponentConfig read_aerodynamics(const Value& value) {
                      "C_L_0", "C_L_alpha", "C_L_delta_e", "C_D_0", "C_D_alpha", "C_D_p", "C_D_delta_e", "C_m_0",
                      "C_m_alpha", "C_m_delta_e", "C_Y_0", "C_Y_beta", "C_Y_delta_a", "C_Y_delta_r", "C_ell_0",
                      "C_ell_beta", "C_ell_delta_a", "C_ell_delta_r", "C_n_0", "C_n_beta", "C_n_delta_a", "C_n_delta_r",
-                     "M", "alpha0_deg", "alpha0_rad", "e_oswald", "drag_model"});
+                     "M", "alpha0_deg", "alpha0_rad", "e_oswald", "drag_model",
+                     // daveml
+                     "file", "inputs", "outputs"});
   const ComponentKind& kind = choose_component_kind("aerodynamics", r.require("model"));
+  if (kind.model != "daveml") {
+    forbid_all(r, kDavemlKeys, "applies only to model daveml");
+  }
   return kind.read(kind, r);
 }
 

@@ -19,8 +19,10 @@ constexpr ComponentKind kKinds[] = {
     kind<ConstantAero, read_constant>("aerodynamics", "constant"),
     kind<BeardMcLainAero, read_beard_mclain>("aerodynamics", "beard_mclain"),
     kind<TableAero, read_table_aero>("aerodynamics", "table"),
+    kind<DavemlForces, read_daveml_aero>("aerodynamics", "daveml"),
     kind<SimplePropeller, read_simple>("propulsion", "simple"),
     kind<MotorPropeller, read_motor_propeller>("propulsion", "motor_propeller"),
+    kind<DavemlForces, read_daveml_propulsion>("propulsion", "daveml"),
     kind<LandingGear, read_spring_damper>("landing_gear", "spring_damper"),
 };
 

@@ -101,7 +101,9 @@ std::vector<ComponentConfig> read_propulsion(const Value& list) {
                              "C_Q2",           "kv_rpm_per_volt",
                              "resistance_ohm", "no_load_current_A",
                              "cells",          "cell_voltage_V",
-                             "rotor_dynamics", "rotor_inertia_kg_m2"});
+                             "rotor_dynamics", "rotor_inertia_kg_m2",
+                             "file",           "inputs",
+                             "outputs",        "reference_point_m"});
     const Value name = r.require("name");
     const std::string n = name.string();
     if (n == "aero" || n == "gravity") {
@@ -117,6 +119,12 @@ std::vector<ComponentConfig> read_propulsion(const Value& list) {
     }
     names.push_back(name);
     const ComponentKind& kind = choose_component_kind("propulsion", r.require("model"));
+    if (kind.model != "daveml") {
+      for (std::string_view key : kDavemlKeys) {
+        r.forbid(key, "applies only to model daveml");
+      }
+      r.forbid("reference_point_m", "applies only to model daveml");
+    }
     units.push_back(kind.read(kind, r));
   }
   return units;

@@ -4,11 +4,13 @@
 
 #include <filesystem>
 #include <system_error>
+#include <tuple>
 
 #include <utility>
 #include <vector>
 
 #include "io/internal/component_kinds.hpp"
+#include "io/internal/daveml_mass.hpp"
 #include "io/internal/sections.hpp"
 #include "uavdyn/io/airframe_path.hpp"
 #include "uavdyn/io/input_file.hpp"
@@ -46,8 +48,22 @@ Mat3 point_inertia(double m, const Vec3& d) { return m * (d.squaredNorm() * Mat3
 /// by the parallel-axis theorem. Returns the combined mass properties and the combined CG from R
 /// (m, in B).
 std::pair<MassProperties, Vec3> read_mass_and_ballast(const MapReader& vehicle) {
-  MassProperties own = read_mass(vehicle);
-  const Vec3 p_RC_B = vehicle.vec3_or("cg_m", Vec3::Zero(), "x, y, z in B from the reference point");
+  MassProperties own;
+  Vec3 p_RC_B = Vec3::Zero();
+  if (const auto file = vehicle.find("mass_daveml")) {
+    for (std::string_view key : {"mass_kg", "inertia_kgm2", "cg_m"}) {
+      vehicle.forbid(key, "not with mass_daveml (the DAVE-ML mass model gives the mass, the inertia and the CG)");
+    }
+    std::tie(own, p_RC_B) = read_daveml_mass(*file);
+    try {
+      own.validate("mass_daveml");
+    } catch (const ConfigError& e) {
+      file->fail(e.what());
+    }
+  } else {
+    own = read_mass(vehicle);
+    p_RC_B = vehicle.vec3_or("cg_m", Vec3::Zero(), "x, y, z in B from the reference point");
+  }
   struct Point {
     double mass;
     Vec3 p_R_B;
@@ -92,6 +108,8 @@ void shift_to_cg(std::vector<ComponentConfig*> components, const Vec3& p_RBo_B) 
       c->params<ConstantAeroParams>().p_BoP_B -= p_RBo_B;
     } else if (c->holds<TableAeroParams>()) {
       c->params<TableAeroParams>().p_BoP_B -= p_RBo_B;
+    } else if (c->holds<DavemlForcesParams>()) {
+      c->params<DavemlForcesParams>().p_BoP_B -= p_RBo_B;
     } else if (c->holds<SimplePropellerParams>()) {
       c->params<SimplePropellerParams>().mount.p_BoP_B -= p_RBo_B;
     } else if (c->holds<MotorPropellerParams>()) {
@@ -101,9 +119,10 @@ void shift_to_cg(std::vector<ComponentConfig*> components, const Vec3& p_RBo_B) 
         point.p_BoC_B -= p_RBo_B;
       }
     } else {
-      throw ConfigError(fmt::format("{} model '{}': its position cannot be moved to the CG (cg_m, ballast); this "
-                                    "kind needs a line in shift_to_cg (src/io/vehicle_loader.cpp)",
-                                    c->section(), c->model()));
+      throw ConfigError(
+          fmt::format("{} model '{}': its position cannot be moved to the CG (cg_m, ballast); this "
+                      "kind needs a line in shift_to_cg (src/io/vehicle_loader.cpp)",
+                      c->section(), c->model()));
     }
   }
 }
@@ -121,9 +140,8 @@ ReferenceGeometry read_reference(const Value& value) {
 }  // namespace
 
 VehicleConfig read_vehicle(const Value& vehicle) {
-  const MapReader r(
-      vehicle, {"name", "source", "mass_kg", "inertia_kgm2", "cg_m", "ballast", "reference", "aerodynamics",
-                "propulsion", "controls", "landing_gear"});
+  const MapReader r(vehicle, {"name", "source", "mass_kg", "inertia_kgm2", "cg_m", "ballast", "reference",
+                              "aerodynamics", "propulsion", "controls", "landing_gear", "mass_daveml"});
   VehicleConfig v;
   v.file = vehicle.file();
   v.name = r.require("name").string();

@@ -10,6 +10,7 @@
 #include "io/internal/yaml_reader.hpp"
 #include "uavdyn/forces/beard_mclain_aero.hpp"
 #include "uavdyn/forces/constant_aero.hpp"
+#include "uavdyn/forces/daveml_forces.hpp"
 #include "uavdyn/forces/landing_gear.hpp"
 #include "uavdyn/forces/propulsion.hpp"
 #include "uavdyn/forces/table_aero.hpp"
@@ -53,5 +54,10 @@ TableAeroParams read_table_aero(const MapReader& aerodynamics);          ///< sr
 SimplePropellerParams read_simple(const MapReader& unit);                ///< src/io/propulsion_loader.cpp
 MotorPropellerParams read_motor_propeller(const MapReader& unit);        ///< src/io/propulsion_loader.cpp
 LandingGearParams read_spring_damper(const MapReader& landing_gear);     ///< src/io/landing_gear_loader.cpp
+DavemlForcesParams read_daveml_aero(const MapReader& aerodynamics);     ///< src/io/daveml_forces_loader.cpp
+DavemlForcesParams read_daveml_propulsion(const MapReader& unit);        ///< src/io/daveml_forces_loader.cpp
+
+/// Keys of the DAVE-ML models, refused by the other models of their sections.
+inline constexpr std::string_view kDavemlKeys[] = {"file", "inputs", "outputs"};
 
 }  // namespace uavdyn::io_detail

@@ -747,7 +747,7 @@ TEST(AirframeErrors, TopLevel) {
 
 TEST(AirframeErrors, AerodynamicsModelAndKeys) {
   expect_bad("model: beard_mclain", "model: vlm", "model: vlm",
-             "aerodynamics.model = vlm: must be one of constant, beard_mclain, table");
+             "aerodynamics.model = vlm: must be one of constant, beard_mclain, table, daveml");
   expect_bad("  C_L_alpha: 5.0", "  C_L_alfa: 5.0", "C_L_alfa",
              "unknown key 'C_L_alfa' in aerodynamics (did you mean 'C_L_alpha'?)");
   expect_bad("  C_L_0: 0.2\n", "  C_L_0: 0.2\n  C_D: 0.1\n", "C_D: 0.1",
@@ -945,7 +945,7 @@ TEST(AirframeErrors, PropulsionStructure) {
   expect_bad("    model: simple\n", "", "- name: rear", "missing required key 'propulsion[1].model'");
   expect_bad("name: rear", "name: \"\"", "name: \"\"", "propulsion[1].name: must not be empty");
   expect_bad("model: motor_propeller", "model: turbofan", "turbofan",
-             "propulsion[0].model = turbofan: must be one of simple, motor_propeller");
+             "propulsion[0].model = turbofan: must be one of simple, motor_propeller, daveml");
   const std::string dup = with(kGood, "name: rear", "name: front");
   expect_error(dup, "name: front\n    model: simple",
                "propulsion[1].name = front: the name is already used by propulsion[0].name (line " +

@@ -1,5 +1,5 @@
 // Tests of the registry of component kinds (uavdyn/io/component_kinds.hpp, the table of
-// src/io/component_kinds.cpp): exactly the six kinds under their sections, the loaders' `model:`
+// src/io/component_kinds.cpp): exactly the eight kinds under their sections, the loaders' `model:`
 // choice made from it, and what each registered kind reads into (uavdyn/io/component_config.hpp).
 
 #include "uavdyn/io/component_kinds.hpp"
@@ -70,21 +70,23 @@ const std::string kPropulsion = R"(propulsion:
     k_motor_mps: 80
 )";
 
-TEST(ComponentKinds, TheRegistryListsExactlyTheSixKindsUnderTheirSections) {
+TEST(ComponentKinds, TheRegistryListsExactlyTheEightKindsUnderTheirSections) {
   const std::vector<ComponentKindKey> kinds = component_kinds();
   const std::vector<std::pair<std::string, std::string>> expected = {{"aerodynamics", "constant"},
                                                                      {"aerodynamics", "beard_mclain"},
                                                                      {"aerodynamics", "table"},
+                                                                     {"aerodynamics", "daveml"},
                                                                      {"propulsion", "simple"},
                                                                      {"propulsion", "motor_propeller"},
+                                                                     {"propulsion", "daveml"},
                                                                      {"landing_gear", "spring_damper"}};
   ASSERT_EQ(kinds.size(), expected.size());
   for (std::size_t i = 0; i < kinds.size(); ++i) {
     EXPECT_EQ(kinds[i].section, expected[i].first) << i;
     EXPECT_EQ(kinds[i].model, expected[i].second) << i;
   }
-  EXPECT_EQ(component_models("aerodynamics"), (std::vector<std::string_view>{"constant", "beard_mclain", "table"}));
-  EXPECT_EQ(component_models("propulsion"), (std::vector<std::string_view>{"simple", "motor_propeller"}));
+  EXPECT_EQ(component_models("aerodynamics"), (std::vector<std::string_view>{"constant", "beard_mclain", "table", "daveml"}));
+  EXPECT_EQ(component_models("propulsion"), (std::vector<std::string_view>{"simple", "motor_propeller", "daveml"}));
   EXPECT_EQ(component_models("landing_gear"), (std::vector<std::string_view>{"spring_damper"}));
   EXPECT_TRUE(component_models("wings").empty());
 }
@@ -93,11 +95,11 @@ TEST(ComponentKinds, AnUnknownModelKeyListsTheRegisteredOnes) {
   // The message is made from the table: the same list as component_models, in its order.
   const std::string aero = message_of(kBase + "aerodynamics:\n  model: vlm\n");
   EXPECT_EQ(aero, "v.yaml:6: aerodynamics.model = vlm: must be one of " + joined(component_models("aerodynamics")));
-  EXPECT_EQ(aero, "v.yaml:6: aerodynamics.model = vlm: must be one of constant, beard_mclain, table");
+  EXPECT_EQ(aero, "v.yaml:6: aerodynamics.model = vlm: must be one of constant, beard_mclain, table, daveml");
   const std::string prop =
       message_of(kBase + "aerodynamics:\n  model: constant\npropulsion:\n  - name: p\n    model: turbofan\n");
   EXPECT_EQ(prop, "v.yaml:9: propulsion[0].model = turbofan: must be one of " + joined(component_models("propulsion")));
-  EXPECT_EQ(prop, "v.yaml:9: propulsion[0].model = turbofan: must be one of simple, motor_propeller");
+  EXPECT_EQ(prop, "v.yaml:9: propulsion[0].model = turbofan: must be one of simple, motor_propeller, daveml");
 }
 
 TEST(ComponentKinds, EachKindReadsIntoAConfigOfItsSectionModelAndParams) {

@@ -592,7 +592,7 @@ TEST(ScenarioErrors, BadEnumValueListsTheAllowedOnes) {
   expect_bad("model: constant\n  g_mps2", "model: j3\n  g_mps2", "model: j3",
              "gravity.model = j3: must be one of constant, normal, point_mass, j2");
   expect_bad("{model: constant, C_D: 0.05}", "{model: tables, C_D: 0.05}", "tables",
-             "vehicle.aerodynamics.model = tables: must be one of constant, beard_mclain, table");
+             "vehicle.aerodynamics.model = tables: must be one of constant, beard_mclain, table, daveml");
 }
 
 TEST(ScenarioErrors, PhysicalRulesOfTheStructsAreLocated) {
