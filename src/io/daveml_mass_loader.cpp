@@ -24,8 +24,14 @@ bool same_name(std::string_view a, std::string_view b) {
 
 }  // namespace
 
-std::pair<MassProperties, Vec3> read_daveml_mass(const Value& file) {
+std::pair<MassProperties, Vec3> read_daveml_mass(const Value& entry) {
   namespace fs = std::filesystem;
+  // A file name, or {file, set: {variable: value in the file's units}}.
+  std::optional<MapReader> map;
+  if (entry.is_map()) {
+    map.emplace(entry, std::initializer_list<std::string_view>{"file", "set"});
+  }
+  const Value file = map ? map->require("file") : entry;
   const std::string name = file.string();
   const fs::path path =
       fs::path(name).is_absolute() ? fs::path(name) : (fs::path(file.file()).parent_path() / name).lexically_normal();
@@ -37,6 +43,23 @@ std::pair<MassProperties, Vec3> read_daveml_mass(const Value& file) {
   }
   const daveml::Program& program = model->program;
   daveml::ProgramData data = program.make_data();
+  if (map) {
+    if (const auto set = map->find("set")) {
+      if (!set->is_map()) {
+        set->fail_plain(fmt::format("expected a mapping of model inputs to values, got {}", set->describe()));
+      }
+      for (const auto& kv : set->node()) {
+        const std::string var = kv.first.Scalar();
+        const Value v(kv.second, set->file(), set->path() + "." + var, kv.first.Mark().line + 1);
+        const auto slot = program.find(var);
+        const auto& inputs = program.inputs();
+        if (!slot || std::find(inputs.begin(), inputs.end(), *slot) == inputs.end()) {
+          v.fail_plain(fmt::format("the model {} has no input '{}' (varID or name)", program.file(), var));
+        }
+        data.values[static_cast<std::size_t>(*slot)] = v.number();
+      }
+    }
+  }
   program.evaluate(data);
   // The SI value of the variable of standard name `standard`, or `fallback` (required without one).
   const auto get = [&](std::string_view standard, std::optional<double> fallback) {
