@@ -17,22 +17,15 @@ namespace uavdyn {
 
 namespace {
 
-constexpr std::string_view kFeedNames[] = {"",
-                                           "altitudeMsl",
-                                           "trueAirspeed",
-                                           "equivalentAirspeed",
-                                           "angleOfAttack",
-                                           "angleOfSideslip",
-                                           "eulerAngle_Roll",
-                                           "eulerAngle_Pitch",
-                                           "eulerAngle_Yaw",
-                                           "bodyAngularRate_Roll",
-                                           "bodyAngularRate_Pitch",
-                                           "bodyAngularRate_Yaw",
-                                           "geLatitude",
-                                           "geLongitude",
-                                           "mach"};
-static_assert(std::size(kFeedNames) == kDavemlFeedbackCount - 1);
+constexpr std::string_view kFeedNames[] = {"altitudeMsl",          "trueAirspeed",
+                                           "equivalentAirspeed",   "angleOfAttack",
+                                           "angleOfSideslip",      "eulerAngle_Roll",
+                                           "eulerAngle_Pitch",     "eulerAngle_Yaw",
+                                           "bodyAngularRate_Roll", "bodyAngularRate_Pitch",
+                                           "bodyAngularRate_Yaw",  "geLatitude",
+                                           "geLongitude",          "mach"};
+// One name per feedback after none, cross_track excepted (it is fed to the input the params name).
+static_assert(std::size(kFeedNames) == kDavemlFeedbackCount - 2);
 
 constexpr std::string_view kOutNames[] = {"elevatorDeflection", "aileronDeflection", "rudderDeflection",
                                           "powerLeverAngle"};
@@ -65,7 +58,7 @@ bool is_input(const daveml::Program& program, int slot) {
 }
 
 DavemlFeedback feedback_of(const daveml::VariableInfo& v) {
-  for (int i = 1; i < kDavemlFeedbackCount; ++i) {
+  for (int i = 1; i < kDavemlFeedbackCount - 1; ++i) {
     if (same_name(v.name, kFeedNames[i - 1])) {
       return static_cast<DavemlFeedback>(i);
     }
@@ -76,7 +69,8 @@ DavemlFeedback feedback_of(const daveml::VariableInfo& v) {
 }  // namespace
 
 std::string_view standard_name(DavemlFeedback f) {
-  return f == DavemlFeedback::none ? std::string_view() : kFeedNames[static_cast<int>(f) - 1];
+  return f == DavemlFeedback::none || f == DavemlFeedback::cross_track ? std::string_view()
+                                                                       : kFeedNames[static_cast<int>(f) - 1];
 }
 
 void DavemlControllerParams::validate(const std::string& prefix) const {
@@ -85,6 +79,15 @@ void DavemlControllerParams::validate(const std::string& prefix) const {
   }
   if (!(std::isfinite(period_s) && period_s >= 0)) {
     throw ConfigError(fmt::format("{}.period_s = {}: must be finite and >= 0", prefix, period_s));
+  }
+  if (!std::isfinite(track_course)) {
+    throw ConfigError(fmt::format("{}.track_course_deg = {}: must be finite", prefix, track_course));
+  }
+  for (const auto& [t_s, y] : track_offsets) {
+    if (!(std::isfinite(t_s) && t_s >= 0 && std::isfinite(y))) {
+      throw ConfigError(fmt::format("{}.track_offsets: ({}, {}): the time must be finite and >= 0, the offset finite",
+                                    prefix, t_s, y));
+    }
   }
   const daveml::Program& program = model->program;
   const auto check = [&](const std::string& var, double value, const std::string& where) {
@@ -125,6 +128,16 @@ DavemlController::DavemlController(const DavemlControllerParams& params)
     data_.values[static_cast<std::size_t>(slot)] = value;
     given[static_cast<std::size_t>(slot)] = 1;
   }
+  int track_slot = -1;
+  if (!params.track_input.empty()) {
+    track_slot = find_input(params.track_input);
+    given[static_cast<std::size_t>(track_slot)] = 1;
+    track_sin_ = std::sin(params.track_course);
+    track_cos_ = std::cos(params.track_course);
+    track_offsets_ = params.track_offsets;
+    std::stable_sort(track_offsets_.begin(), track_offsets_.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+  }
   for (const DavemlCommandStep& c : params.commands) {
     const int slot = program.index(c.variable);
     steps_.push_back({c.t_s, slot, c.value});
@@ -133,7 +146,7 @@ DavemlController::DavemlController(const DavemlControllerParams& params)
   std::stable_sort(steps_.begin(), steps_.end(), [](const Step& a, const Step& b) { return a.t < b.t; });
   for (int slot : program.inputs()) {
     const daveml::VariableInfo& v = program.variable(slot);
-    const DavemlFeedback f = feedback_of(v);
+    const DavemlFeedback f = slot == track_slot ? DavemlFeedback::cross_track : feedback_of(v);
     if (f == DavemlFeedback::none) {
       if (!given[static_cast<std::size_t>(slot)] && !v.has_default) {
         throw ConfigError(fmt::format(
@@ -246,6 +259,17 @@ void DavemlController::feed(double t, const FlightCondition& fc) {
       case DavemlFeedback::mach:
         v = fc.mach;
         break;
+      case DavemlFeedback::cross_track: {
+        double offset = 0.0;
+        for (const auto& [t_s, y] : track_offsets_) {
+          if (t_s > t) {
+            break;
+          }
+          offset = y;
+        }
+        v = -track_sin_ * fc.p_NoBo_N.x() + track_cos_ * fc.p_NoBo_N.y() - offset;
+        break;
+      }
     }
     data_.values[static_cast<std::size_t>(f.slot)] = (v - f.offset) * f.inv_scale;
   }

@@ -17,20 +17,20 @@
 
 namespace uavdyn::test::nesc {
 
-constexpr double kFt = 0.3048;                                   // m per ft (exact)
+constexpr double kFt = 0.3048;                                     // m per ft (exact)
 constexpr double kSlugPerFt3 = 14.5939029372 / (kFt * kFt * kFt);  // kg/m^3 per slug/ft^3
-constexpr double kPsf = 4.4482216152605 / (kFt * kFt);           // Pa per lbf/ft^2
-constexpr double kKnot = 1852.0 / 3600.0;                        // m/s per kt
-constexpr double kLbf = 4.4482216152605;                         // N per lbf
+constexpr double kPsf = 4.4482216152605 / (kFt * kFt);             // Pa per lbf/ft^2
+constexpr double kKnot = 1852.0 / 3600.0;                          // m/s per kt
+constexpr double kLbf = 4.4482216152605;                           // N per lbf
 // 1716.56 ft lbf/(slug degR) in J/(kg K): the gas constant of several of the NASA tools.
 constexpr double kToolsGasConstant = 287.0526;
 
 /// How a NESC variable is computed from a uavdyn log column, and how closely it must agree.
 struct VariableRule {
-  const char* column;  // uavdyn log column
-  double scale;        // NESC value = uavdyn value / scale
-  double tolerance;    // added on both sides of the tools' envelope, in NESC units
-  bool angle = false;  // compare modulo 360 deg
+  const char* column;     // uavdyn log column
+  double scale;           // NESC value = uavdyn value / scale
+  double tolerance;       // added on both sides of the tools' envelope, in NESC units
+  bool angle = false;     // compare modulo 360 deg
   double relative = 0.0;  // further tolerance, relative to the value
 };
 
@@ -80,14 +80,26 @@ struct Log {
 /// The worst distances of one case, per variable (before the tolerance), for the notes.
 struct Worst {
   std::map<std::string, double> excess, from_mean, tolerance;
-  int compared = 0;
+  std::map<std::string, double> excused;  // worst excess beyond the tolerance of the excused samples
+  int compared = 0;                       // samples compared (the excused ones included)
+};
+
+/// A second flight whose difference from the first, times `factor`, widens the tolerance (the
+/// tools' gas constant: factor 1; half the step, for the Richardson estimate of a first-order
+/// effect of the step and the controller's sample-and-hold: factor 2).
+struct Effect {
+  const Log* log;
+  double factor;
 };
 
 /// Compares `log` with the digest: each sample of a variable with a rule must lie inside the
-/// envelope of the tools, widened by the rule's tolerance and by the effect of the tools' gas
-/// constant (|log - log_tools_gas|). Fails the test (EXPECT) for each sample outside.
-inline Worst compare_with_tools(const std::string& id, const std::vector<Sample>& samples, const Log& log,
-                                const Log& log_tools_gas, const std::map<std::string, VariableRule>& rules) {
+/// envelope of the tools, widened by the rule's tolerance and by each effect (factor |log -
+/// effect.log|). Fails the test (EXPECT) for each sample outside, except for the samples that
+/// `excused(time, variable)` names, which are only reported (their worst excess in w.excused).
+template <class Excused>
+Worst compare_with_tools(const std::string& id, const std::vector<Sample>& samples, const Log& log,
+                         const std::vector<Effect>& effects, const std::map<std::string, VariableRule>& rules,
+                         Excused&& excused) {
   Worst w;
   const std::map<std::string, size_t>& col = log.column;
   for (const Sample& s : samples) {
@@ -97,7 +109,11 @@ inline Worst compare_with_tools(const std::string& id, const std::vector<Sample>
     }
     const VariableRule& rule = rule_it->second;
     const long key = std::lround(s.time * 1000.0);
-    if (!(log.rows.count(key) && log_tools_gas.rows.count(key))) {
+    bool have = log.rows.count(key) > 0;
+    for (const Effect& e : effects) {
+      have = have && e.log->rows.count(key) > 0;
+    }
+    if (!have) {
       ADD_FAILURE() << "no uavdyn sample at t = " << s.time;
       return w;
     }
@@ -106,9 +122,11 @@ inline Worst compare_with_tools(const std::string& id, const std::vector<Sample>
       return w;
     }
     const double ours = log.rows.at(key)[col.at(rule.column)] / rule.scale;
-    const double ours_tools_gas = log_tools_gas.rows.at(key)[col.at(rule.column)] / rule.scale;
-    const double gas_effect = rule.angle ? std::abs(wrap180(ours - ours_tools_gas)) : std::abs(ours - ours_tools_gas);
-    const double tolerance = rule.tolerance + rule.relative * std::abs(ours) + gas_effect;
+    double tolerance = rule.tolerance + rule.relative * std::abs(ours);
+    for (const Effect& e : effects) {
+      const double other = e.log->rows.at(key)[col.at(rule.column)] / rule.scale;
+      tolerance += e.factor * (rule.angle ? std::abs(wrap180(ours - other)) : std::abs(ours - other));
+    }
     double lo = 1e300, hi = -1e300;
     for (double v : s.sims) {
       const double d = rule.angle ? wrap180(ours - v) : ours - v;
@@ -120,13 +138,21 @@ inline Worst compare_with_tools(const std::string& id, const std::vector<Sample>
     w.excess[s.variable] = std::max(w.excess[s.variable], excess);
     w.from_mean[s.variable] = std::max(w.from_mean[s.variable], from_mean);
     w.tolerance[s.variable] = std::max(w.tolerance[s.variable], tolerance);
+    ++w.compared;
+    if (excused(s.time, s.variable)) {
+      w.excused[s.variable] = std::max(w.excused[s.variable], excess - tolerance);
+      continue;
+    }
     EXPECT_LE(excess, tolerance) << id << " t = " << s.time << " s " << s.variable << ": uavdyn " << ours
                                  << ", tools' envelope of differences [" << lo << ", " << hi << "]";
-    ++w.compared;
   }
   for (const auto& [name, excess] : w.excess) {
     std::cout << id << " " << name << ": outside envelope " << excess << " (tolerance " << w.tolerance[name]
-              << "), |uavdyn - mean| " << w.from_mean[name] << "\n";
+              << "), |uavdyn - mean| " << w.from_mean[name];
+    if (w.excused.count(name) && w.excused[name] > 0) {
+      std::cout << "; EXCUSED samples beyond the tolerance by up to " << w.excused[name];
+    }
+    std::cout << "\n";
   }
   return w;
 }

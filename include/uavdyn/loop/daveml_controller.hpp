@@ -46,6 +46,11 @@ enum class DavemlFeedback : std::uint8_t {
   lat,
   lon,   ///< geodetic latitude, longitude (rad); geLatitude, geLongitude
   mach,  ///< (-); mach
+  /// Cross-track distance (m) to a course line: y = -sin(chi) north + cos(chi) east of
+  /// fc.p_NoBo_N (positive right of the line through the NED origin at course chi =
+  /// DavemlControllerParams::track_course), less the commanded offset of the line to the right;
+  /// fed to the input DavemlControllerParams::track_input (not matched by name).
+  cross_track,
 };
 /// Number of DavemlFeedback enumerators.
 inline constexpr int kDavemlFeedbackCount = 16;
@@ -69,6 +74,12 @@ struct DavemlControllerParams {
   std::vector<DavemlCommandStep> commands;
   /// Sample period (s): 0 samples at every update (every integration step).
   double period_s = 0.0;
+  /// The input fed with the cross-track distance (e.g. "lateralDeviationError"), or "" for none.
+  std::string track_input;
+  /// Course of the line of the cross-track distance (rad, from north, through the NED origin).
+  double track_course = 0.0;
+  /// Steps of the line's offset to the right (t_s, m): the distance fed is y - offset.
+  std::vector<std::pair<double, double>> track_offsets;
   /// The controls before the first update (initial_controls(): what the first sample and the
   /// reset's flight condition carry), e.g. a trim's commands.
   Controls initial_controls;
@@ -125,7 +136,9 @@ class DavemlController final : public Controller {
   std::vector<double> base_;  // values after the set inputs (restored at reset)
   std::vector<Feed> feeds_;
   std::vector<Out> outs_;
-  std::vector<Step> steps_;  // sorted by time
+  std::vector<Step> steps_;                               // sorted by time
+  std::vector<std::pair<double, double>> track_offsets_;  // sorted by time
+  double track_sin_ = 0.0, track_cos_ = 1.0;
   double period_ = 0.0;
   double next_sample_ = 0.0;
   Controls held_, initial_;

@@ -1,0 +1,36 @@
+# NESC check-case Atmos_16: the F-16 circling the equator/date-line intersection.
+# Verifies: propagation and the geodetic transforms through the sign changes of latitude and longitude.
+# Source: NASA/TM-2015-218675 (NESC check-cases, Murri, Jackson, Shelton et al., 2015); the case
+# definition compiled in ../shared/refdata/nesc_checkcases/scenarios.json (case Atmos_16).
+# Original definition (US customary units; SI values below use 1 ft = 0.3048 m exactly):
+#   vehicle: F-16 with the circumnavigating autopilot (F16_gnc.dml), SAS and autopilot on
+#   Earth: WGS-84, rotating; gravity: J2; atmosphere: US 1976; wind: none
+#   initial: lat 0 deg, lon -179.95 deg, altitude 10000 ft, heading 0 deg, velocity (563.64, 0, 0) ft/s NED
+#   duration 180 s
+# Controller (tests/reference/test_nesc_f16.cpp sets it up): F16_gnc.dml at every RK4 step (100 Hz),
+# stabilityAugmentationOn_disc = autopilotOn_disc = 1, selectCircumnavigator_disc = 0, pilot
+# controls 0, equivalentAirspeedCommand 287.8088596 kt, altitudeMslCommand 10000 ft; its navigator
+# computes the course and the lateral error of the 3 nmi circle from geLatitude and geLongitude.
+# Trimmed with the law as flown, as in the case-13 files.
+vehicle: vehicles/f16.yaml
+earth:
+  model: wgs84
+  rotating: true            # omega = 7.292115e-5 rad/s
+gravity:
+  model: j2
+  J2: 1.08262982e-3         # the NESC value (scenarios.json constants.J2_as_used_by_simupy_flight)
+atmosphere:
+  model: us1976
+  temperature_offset_K: 0
+initial:
+  position: {lat_deg: 0, lon_deg: -179.95, h_m: 3048}   # 10000 ft
+  velocity: {ned_mps: [171.797472, 0, 0]}   # (563.64, 0, 0) ft/s relative to the Earth
+  euler_deg: {roll: 0, pitch: 2.64, yaw: 0}   # pitch: the trim's first guess
+  body_rates_dps: {p: 0, q: 0, r: 0, relative_to: ned}
+simulation:
+  duration_s: 180
+  integrator: rk4
+  step_s: 0.01
+  stop: {at_ground: true, min_h_m: 0}
+output:
+  rate_hz: 1
