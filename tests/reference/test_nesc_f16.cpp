@@ -208,6 +208,20 @@ Scenario with_tools_gas(Scenario s) {
   return s;
 }
 
+TEST(NescF16, TheEightScenariosLoadAndBuildTheDavemlAirframe) {
+  for (const char* f : {"atmos_11_f16_trim_subsonic.yaml", "atmos_12_f16_trim_supersonic.yaml",
+                        "atmos_13p1_f16_altitude_change.yaml", "atmos_13p2_f16_airspeed_change.yaml",
+                        "atmos_13p3_f16_heading_change.yaml", "atmos_13p4_f16_lateral_side_step.yaml",
+                        "atmos_15_f16_circle_north_pole.yaml", "atmos_16_f16_circle_equator_date_line.yaml"}) {
+    SCOPED_TRACE(f);
+    const Scenario s = load(f);
+    const Model m = build_model(s);
+    EXPECT_EQ(m.components().size(), 2u);  // aero and engine, both DAVE-ML
+    EXPECT_EQ(m.state_count(), 13);
+    EXPECT_NEAR(s.vehicle.mass.mass, 637.1595 * 14.5939029372, 1e-8);
+  }
+}
+
 TEST(NescF16, Atmos11TrimsAtTheToolsPitch) {
   Scenario scenario = load("atmos_11_f16_trim_subsonic.yaml");
   scenario.simulation.duration = 0.1;

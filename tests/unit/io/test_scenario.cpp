@@ -43,10 +43,17 @@ const fs::path kNescDir = fs::path(UAVDYN_SOURCE_DIR) / "examples" / "nesc";
 
 std::string nesc(const std::string& name) { return (kNescDir / name).string(); }
 
+/// Cases 1 to 10 (the sphere and the brick); the F-16 cases 11 to 16 are tested by
+/// tests/reference/test_nesc_f16.cpp.
+bool is_case_1_to_10(const fs::path& p) {
+  const std::string n = p.filename().string();
+  return n.rfind("atmos_0", 0) == 0 || n.rfind("atmos_10_", 0) == 0;
+}
+
 std::vector<std::string> nesc_scenarios() {
   std::vector<std::string> files;
   for (const auto& entry : fs::directory_iterator(kNescDir)) {
-    if (entry.path().extension() == ".yaml") {
+    if (entry.path().extension() == ".yaml" && is_case_1_to_10(entry.path())) {
       files.push_back(entry.path().string());
     }
   }

@@ -66,7 +66,9 @@ simulation:
 TEST(ScenarioFromText, EachNescExampleEqualsTheFileItCameFrom) {
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(kNescDir)) {
-    if (entry.path().extension() == ".yaml") {
+    const std::string n = entry.path().filename().string();
+    // Cases 1 to 10 (constant aerodynamics); the F-16 cases are tests/reference/test_nesc_f16.cpp's.
+    if (entry.path().extension() == ".yaml" && (n.rfind("atmos_0", 0) == 0 || n.rfind("atmos_10_", 0) == 0)) {
       files.push_back(entry.path());
     }
   }
