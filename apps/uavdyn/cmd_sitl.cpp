@@ -4,8 +4,8 @@
 // (uavdyn/sitl/sitl_bridge.hpp); this file owns the socket, the clock, the log and the messages.
 #include <arpa/inet.h>
 #include <netinet/in.h>
-#include <poll.h>
 #include <sys/socket.h>
+#include <sys/time.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -59,7 +59,17 @@ struct Socket {
   }
 };
 
-constexpr int kPwmColumns = 16;
+/// The PWM columns of the log: pwm_1_us .. pwm_16_us, or .. pwm_32_us when the channel map uses an
+/// output above 16 (a 32-channel autopilot setup; channels beyond a packet's count log 0). Decided
+/// from the map, not from the packets, because the header is written before the first packet.
+int pwm_log_columns(const SitlParams& map) {
+  for (const SitlChannelParams& c : map.channels) {
+    if (c.channel > 16) {
+      return ServoPacket::kMaxChannels;
+    }
+  }
+  return 16;
+}
 
 int run_sitl(const SitlOptions& opt) {
   const StopSignals signals;
@@ -84,7 +94,8 @@ int run_sitl(const SitlOptions& opt) {
   std::vector<std::string> columns = log_column_names(model);
   const std::size_t n_model = columns.size();
   columns.push_back("frame_count");
-  for (int i = 1; i <= kPwmColumns; ++i) {
+  const int pwm_columns = pwm_log_columns(*scenario.sitl);
+  for (int i = 1; i <= pwm_columns; ++i) {
     columns.push_back(fmt::format("pwm_{}_us", i));
   }
   std::unique_ptr<CsvLogWriter> writer;
@@ -98,7 +109,7 @@ int run_sitl(const SitlOptions& opt) {
     }
     fill_log_row(model, bridge.core().flight_condition(), bridge.core().x(), row.data());
     row[n_model] = static_cast<double>(bridge.packet().frame_count);
-    for (int i = 0; i < kPwmColumns; ++i) {
+    for (int i = 0; i < pwm_columns; ++i) {
       row[n_model + 1 + static_cast<std::size_t>(i)] = bridge.packet().pwm[static_cast<std::size_t>(i)];
     }
     writer->write_row(row.data());
@@ -115,6 +126,8 @@ int run_sitl(const SitlOptions& opt) {
     std::fprintf(stderr, "error: cannot listen on UDP %s:%d: %s\n", opt.bind.c_str(), opt.port, std::strerror(errno));
     return 1;
   }
+  const timeval receive_timeout{0, 100000};  // 100 ms: the loop's look at the signals and the idle time
+  ::setsockopt(sock.fd, SOL_SOCKET, SO_RCVTIMEO, &receive_timeout, sizeof(receive_timeout));
   socklen_t alen = sizeof(addr);
   ::getsockname(sock.fd, reinterpret_cast<sockaddr*>(&addr), &alen);
   std::fprintf(stderr, "sitl: listening on UDP %s:%d (%s)\n", opt.bind.c_str(), ntohs(addr.sin_port),
@@ -138,10 +151,13 @@ int run_sitl(const SitlOptions& opt) {
       end_message = "stopped by a signal";
       break;
     }
-    pollfd pfd{sock.fd, POLLIN, 0};
-    const int ready = ::poll(&pfd, 1, 100);
+    // One blocking receive with a 100 ms timeout (SO_RCVTIMEO): one system call per datagram
+    // instead of poll + recvfrom (issue #19: the bridge's throughput in lockstep).
+    sockaddr_in from{};
+    socklen_t flen = sizeof(from);
+    const ssize_t n = ::recvfrom(sock.fd, buf, sizeof(buf), 0, reinterpret_cast<sockaddr*>(&from), &flen);
     const Clock::time_point now = Clock::now();
-    if (ready <= 0) {
+    if (n < 0) {  // the timeout (EAGAIN), a signal (EINTR) or an error: look at the clock and the signals
       const double idle = seconds(now - last_packet);
       if (connected && !paused && idle > pause_after) {
         paused = true;
@@ -153,12 +169,6 @@ int run_sitl(const SitlOptions& opt) {
         end_message = fmt::format("no packet for {} s", opt.idle_exit);
         break;
       }
-      continue;
-    }
-    sockaddr_in from{};
-    socklen_t flen = sizeof(from);
-    const ssize_t n = ::recvfrom(sock.fd, buf, sizeof(buf), 0, reinterpret_cast<sockaddr*>(&from), &flen);
-    if (n < 0) {
       continue;
     }
     const double gap = seconds(now - last_packet);
@@ -242,7 +252,7 @@ void register_sitl_command(CLI::App& app) {
       "packets, fly the scenario's vehicle one frame per packet (lockstep, the default) or against the "
       "wall clock (--realtime), and answer each with the state as one JSON line. The scenario's sitl "
       "section maps the servo outputs to the commands. The log (-o) is uavdyn sim's CSV plus frame_count "
-      "and pwm_1_us .. pwm_16_us.");
+      "and pwm_1_us .. pwm_16_us (.. pwm_32_us when the map uses a channel above 16).");
   sub->add_option("scenario", opt->scenario, "scenario file (YAML) with a sitl section")
       ->required()
       ->check(input_file_check());

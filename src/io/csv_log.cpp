@@ -1,6 +1,8 @@
 #include "uavdyn/io/csv_log.hpp"
 
 #include <cerrno>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fmt/compile.h>
@@ -17,6 +19,20 @@ namespace {
 /// (Dragonbox): at most 24 characters ("-2.2250738585072014e-308"; the fixed form is used only for
 /// decimal exponents -5 .. 15, at most 23 characters), "inf", "-nan"; and its separator.
 constexpr std::size_t kFieldChars = 32;
+
+/// One value at p in fmt's "{}" form. A whole number of magnitude below 2^31 (a PWM, a frame
+/// count, the many zeros of a log without wind or turbulence) goes the integer way: the same text
+/// (the shortest form of such a double is its digits, fixed up to 1e16), at a fraction of the cost
+/// of the shortest-float search (issue #19: the SITL bridge's log). -0.0 keeps the float way ("-0").
+char* write_field(char* p, double v) {
+  if (std::fabs(v) < 2147483648.0) {  // false for NaN
+    const auto i = static_cast<std::int32_t>(v);
+    if (static_cast<double>(i) == v && !(i == 0 && std::signbit(v))) {
+      return fmt::format_to(p, FMT_COMPILE("{}"), i);
+    }
+  }
+  return fmt::format_to(p, FMT_COMPILE("{}"), v);
+}
 
 }  // namespace
 
@@ -40,7 +56,7 @@ void CsvLogWriter::write_row(const double* row) {
   char* const begin = line_.data();
   char* p = begin;
   for (std::size_t i = 0; i < columns_; ++i) {
-    p = fmt::format_to(p, FMT_COMPILE("{}"), row[i]);
+    p = write_field(p, row[i]);
     *p++ = ',';
   }
   if (columns_ == 0) {

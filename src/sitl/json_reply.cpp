@@ -1,50 +1,50 @@
 #include "uavdyn/sitl/json_reply.hpp"
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 #include <cmath>
-#include <iterator>
+#include <cstring>
 
 namespace uavdyn {
 
 namespace {
 
-/// Appends text or a number; counts what it would write, stops writing at the end.
+/// Appends text and numbers at p; the caller guarantees room for a whole reply (kSitlReplyMaxSize).
+/// A number goes through a format compiled at build time (the CSV log's, io/csv_log.cpp): the
+/// same shortest round-trip text as fmt::format("{}", v), without parsing "{}" at run time (the
+/// bridge's largest cost per frame before, issue #19).
 struct Out {
   char* p;
-  char* end;
-  std::size_t n = 0;
-  void text(const char* s) {
-    for (; *s != '\0'; ++s, ++n) {
-      if (p < end) {
-        *p++ = *s;
-      }
-    }
+  template <std::size_t N>
+  void text(const char (&s)[N]) {
+    std::memcpy(p, s, N - 1);
+    p += N - 1;
   }
   void num(double v) {
     if (!std::isfinite(v)) {
       text("null");
       return;
     }
-    char buf[40];
-    const auto r = fmt::format_to_n(buf, sizeof(buf) - 1, "{}", v);
-    *r.out = '\0';
-    text(buf);
+    p = fmt::format_to(p, FMT_COMPILE("{}"), v);
   }
   void vec(const Vec3& v) {
-    text("[");
+    *p++ = '[';
     num(v.x());
-    text(",");
+    *p++ = ',';
     num(v.y());
-    text(",");
+    *p++ = ',';
     num(v.z());
-    text("]");
+    *p++ = ']';
   }
 };
 
 }  // namespace
 
 std::size_t format_sitl_reply(const SitlReplyState& s, char* out, std::size_t capacity) {
-  Out o{out, out + capacity};
+  // 18 numbers of at most 24 characters ("-2.2250738585072014e-308") and 117 of text: 549 < 640.
+  char local[kSitlReplyMaxSize];
+  char* const begin = capacity >= kSitlReplyMaxSize ? out : local;
+  Out o{begin};
   o.text("\n{\"timestamp\":");
   o.num(s.t);
   o.text(",\"imu\":{\"gyro\":");
@@ -58,12 +58,19 @@ std::size_t format_sitl_reply(const SitlReplyState& s, char* out, std::size_t ca
   o.text(",\"quaternion\":[");
   for (int i = 0; i < 4; ++i) {
     o.num(s.q_NB_wxyz[i]);
-    o.text(i < 3 ? "," : "]");
+    *o.p++ = i < 3 ? ',' : ']';
   }
   o.text(",\"airspeed\":");
   o.num(s.airspeed);
   o.text("}\n");
-  return o.n <= capacity ? o.n : 0;
+  const auto n = static_cast<std::size_t>(o.p - begin);
+  if (n > capacity) {
+    return 0;
+  }
+  if (begin == local) {
+    std::memcpy(out, local, n);
+  }
+  return n;
 }
 
 }  // namespace uavdyn

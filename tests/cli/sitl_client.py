@@ -5,7 +5,8 @@ library only: binary servo packets out (little-endian uint16 magic 18458, uint16
 uint32 frame_count, uint16 pwm[16]), JSON lines in.
 
     sitl_client.py UAVDYN WORKDIR          the checks of tests/cli/sitl.sh
-    sitl_client.py UAVDYN WORKDIR --bench N  N lockstep frames as fast as the bridge answers
+    sitl_client.py UAVDYN WORKDIR --bench N [--no-log]  N lockstep frames as fast as the bridge
+                                           answers (the profile of docs/sitl.md, "Throughput")
 """
 import csv
 import json
@@ -57,7 +58,7 @@ def packet(count, elevator=1500, throttle=1500, rate=RATE):
 
 class Bridge:
     def __init__(self, scenario, log, *extra):
-        self.proc = subprocess.Popen([UAVDYN, "sitl", scenario, "--port", "0", "-o", log, *extra],
+        self.proc = subprocess.Popen([UAVDYN, "sitl", scenario, "--port", "0", *(["-o", log] if log else []), *extra],
                                      stderr=subprocess.PIPE, text=True)
         first = self.proc.stderr.readline()
         m = re.search(r"listening on UDP [0-9.]+:(\d+)", first)
@@ -153,12 +154,70 @@ def faults():
     print("faults: duplicates, malformed, pause, loss and restart handled")
 
 
-def bench(n):
+def packet32(count, pwm, rate=RATE):
+    return struct.pack("<HHI32H", 29569, rate, count, *pwm)
+
+
+def pwm_columns(header):
+    return [c for c in header if c.startswith("pwm_")]
+
+
+def channels32():
+    """The log's PWM columns: 16 for a map within outputs 1..16 (whatever the packets carry), 32
+    when the map uses an output above 16; a 16-channel packet then logs 0 above 16 and leaves the
+    unmapped throttle at the scenario's base."""
+    want32 = ["pwm_%d_us" % i for i in range(1, 33)]
+    # The default map (outputs 1..4), 32-channel packets: pwm_1 .. pwm_16 only.
     scen = os.path.join(WORK, "sitl.yaml")
-    b = Bridge(scen, os.path.join(WORK, "bench.csv"), "--max-frames", str(n), "-q")
+    log = os.path.join(WORK, "ch16.csv")
+    b = Bridge(scen, log, "--max-frames", "2", "-q")
+    for k in range(2):
+        b.frame(packet32(k, [1000 + 10 * i + k for i in range(32)]))
+    b.finish()
+    header, _ = read_csv(log)
+    if pwm_columns(header) != want32[:16]:
+        fail("16-channel map: PWM columns %s" % pwm_columns(header))
+    # The throttle on output 20.
+    scen20 = os.path.join(WORK, "sitl20.yaml")
+    with open(scen20, "w") as f:
+        f.write(SCENARIO.replace("{channel: 3, control: throttle}", "{channel: 20, control: throttle}"))
+    log = os.path.join(WORK, "ch32.csv")
+    b = Bridge(scen20, log, "--max-frames", "3", "-q")
+    sent = []
+    for k in range(2):
+        pwm = [1100 + 10 * i + k for i in range(32)]
+        sent.append(pwm)
+        b.frame(packet32(k, pwm))
+    b.frame(packet(2))  # a 16-channel packet: outputs 17..32 absent
+    sent.append([1500] * 16 + [0] * 16)
+    b.finish()
+    header, rows = read_csv(log)
+    if pwm_columns(header) != want32 or header.index("pwm_1_us") != header.index("frame_count") + 1:
+        fail("32-channel map: PWM columns %s" % pwm_columns(header))
+    if len(rows) != 4:
+        fail("32-channel map: %d rows" % len(rows))
+    first = header.index("pwm_1_us")
+    for k in range(3):
+        logged = [float(v) for v in rows[k + 1][first:first + 32]]
+        if logged != [float(v) for v in sent[k]]:
+            fail("frame %d: logged PWM %s, sent %s" % (k, logged, sent[k]))
+    thr = [float(r[header.index("throttle")]) for r in rows[1:]]
+    # The map's law on output 20 (pwm_min 1000, pwm_max 2000), the same double operations; the
+    # 16-channel packet leaves the base 0.5.
+    want = [(sent[0][19] - 1000) / 1000, (sent[1][19] - 1000) / 1000, 0.5]
+    if thr != want:
+        fail("throttle from output 20: %s, want %s" % (thr, want))
+    print("32 channels: 16 PWM columns for a map within 1..16, 32 for output 20, values as sent")
+
+
+def bench(n, log=True):
+    """n lockstep frames; the frame count restarts every 256 frames (4 s of flight) so that the
+    vehicle never reaches the ground and every frame takes a physics step."""
+    scen = os.path.join(WORK, "sitl.yaml")
+    b = Bridge(scen, os.path.join(WORK, "bench.csv") if log else "", "--max-frames", str(n), "-q")
     t0 = time.perf_counter()
     for k in range(n):
-        b.send(packet(k, elevator=schedule(k % 256)))
+        b.send(packet(k % 256, elevator=schedule(k % 256)))
         b.sock.recvfrom(4096)
     dt = time.perf_counter() - t0
     b.finish()
@@ -168,7 +227,8 @@ def bench(n):
 with open(os.path.join(WORK, "sitl.yaml"), "w") as f:
     f.write(SCENARIO)
 if len(sys.argv) > 4 and sys.argv[3] == "--bench":
-    bench(int(sys.argv[4]))
+    bench(int(sys.argv[4]), log="--no-log" not in sys.argv[5:])
 else:
     same_trajectory()
     faults()
+    channels32()

@@ -24,7 +24,7 @@ struct SitlReplyState {
   double airspeed = 0.0;                ///< true airspeed (m/s)
 };
 
-/// Largest reply: 17 numbers of at most 24 characters plus the field names.
+/// Largest reply: 18 numbers of at most 24 characters plus 117 characters of names and brackets.
 inline constexpr std::size_t kSitlReplyMaxSize = 640;
 
 /// Writes "\n{...}\n" to out (capacity `capacity`, at least kSitlReplyMaxSize) with every number

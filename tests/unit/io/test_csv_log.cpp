@@ -84,6 +84,17 @@ const std::vector<Case>& hard_cases() {
       {1e-4, "0.0001"},
       {1e-5, "1e-05"},
       {5e-324 * 3.0, "1.5e-323"},
+      // Whole numbers, written the integer way below 2^31 (PWM, frame counts, zeros), the float
+      // way from 2^31 on: the same digits either side of the boundary.
+      {1500.0, "1500"},
+      {-1.0, "-1"},
+      {65535.0, "65535"},
+      {2147483647.0, "2147483647"},
+      {-2147483647.0, "-2147483647"},
+      {-2147483648.0, "-2147483648"},
+      {2147483648.0, "2147483648"},
+      {2147483647.5, "2147483647.5"},
+      {1499.9999999999998, "1499.9999999999998"},
       {L::infinity(), "inf"},
       {-L::infinity(), "-inf"},
   };

@@ -3,11 +3,15 @@
 // libraries/SITL/examples/JSON/readme.md): packets assembled byte by byte here, little-endian.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -112,6 +116,83 @@ TEST(SitlReply, IsOneJsonLineWithTheDocumentedFields) {
   const std::size_t m = format_sitl_reply(s, buf, sizeof(buf));
   EXPECT_TRUE(nlohmann::json::parse(std::string(buf, m))["airspeed"].is_null());
   EXPECT_EQ(format_sitl_reply(s, buf, 20), 0u);
+}
+
+/// The 18 numbers of a reply in its order, each as the text the reply carries for it.
+std::vector<std::string> reply_numbers(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (const char c : line) {
+    const bool starts = (c >= '0' && c <= '9') || c == '-';  // a number starts so; a field name never
+    if (starts || (!cur.empty() && (c == '.' || c == 'e' || c == '+'))) {
+      cur += c;
+    } else if (!cur.empty()) {
+      out.push_back(cur);
+      cur.clear();
+    }
+  }
+  return out;
+}
+
+TEST(SitlReply, NumbersAreTheShortestRoundTripTextOfEveryDouble) {
+  // Random bit patterns (every exponent, subnormals, both signs): each number reads back to the
+  // same double (glibc's strtod, correctly rounded) and is the text of fmt::format("{}", v) (the
+  // shortest round-trip form, Dragonbox), which the reply wrote at run time before its format was
+  // compiled (issue #19): the replies are unchanged bit for bit.
+  std::mt19937_64 rng(19);
+  char buf[kSitlReplyMaxSize];
+  for (int trial = 0; trial < 5000; ++trial) {
+    double v[17];
+    for (double& x : v) {
+      do {
+        const std::uint64_t bits = rng();
+        std::memcpy(&x, &bits, sizeof(x));
+      } while (!std::isfinite(x));
+    }
+    if (trial % 4 == 0) {  // short decimals and integers too, as a flight's numbers are
+      for (double& x : v) {
+        x = static_cast<double>(static_cast<std::int64_t>(rng() % 2000001) - 1000000) / 64.0;
+      }
+    }
+    SitlReplyState s;
+    s.t = v[0];
+    s.gyro_B = Vec3(v[1], v[2], v[3]);
+    s.accel_B = Vec3(v[4], v[5], v[6]);
+    s.p_NoBo_N = Vec3(v[7], v[8], v[9]);
+    s.v_NB_N = Vec3(v[10], v[11], v[12]);
+    s.q_NB_wxyz = Vec4(v[13], v[14], v[15], v[16]);
+    s.airspeed = v[0] * 0.5;
+    const double order[17] = {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8],
+                              v[9], v[10], v[11], v[12], v[13], v[14], v[15], v[16]};
+    const std::size_t n = format_sitl_reply(s, buf, sizeof(buf));
+    ASSERT_GT(n, 0u);
+    const std::vector<std::string> texts = reply_numbers(std::string(buf, n));
+    ASSERT_EQ(texts.size(), 18u);
+    for (std::size_t i = 0; i < 18; ++i) {
+      const double want = i < 17 ? order[i] : s.airspeed;
+      ASSERT_EQ(std::strtod(texts[i].c_str(), nullptr), want) << texts[i];
+      ASSERT_EQ(texts[i], fmt::format("{}", want));
+    }
+  }
+}
+
+TEST(SitlReply, TheLongestNumbersFitTheDocumentedSize) {
+  // 24 characters each, the longest shortest-round-trip text of a double.
+  SitlReplyState s;
+  const double x = -2.2250738585072014e-308;
+  s.t = s.airspeed = x;
+  s.gyro_B = s.accel_B = s.p_NoBo_N = s.v_NB_N = Vec3(x, x, x);
+  s.q_NB_wxyz = Vec4(x, x, x, x);
+  char buf[kSitlReplyMaxSize];
+  const std::size_t n = format_sitl_reply(s, buf, sizeof(buf));
+  const std::string X = "-2.2250738585072014e-308", v3 = "[" + X + "," + X + "," + X + "]";
+  const std::string want = "\n{\"timestamp\":" + X + ",\"imu\":{\"gyro\":" + v3 + ",\"accel_body\":" + v3 +
+                           "},\"position\":" + v3 + ",\"velocity\":" + v3 + ",\"quaternion\":[" + X + "," + X +
+                           "," + X + "," + X + "],\"airspeed\":" + X + "}\n";
+  EXPECT_EQ(std::string(buf, n), want);
+  EXPECT_LE(want.size(), kSitlReplyMaxSize);
+  EXPECT_EQ(format_sitl_reply(s, buf, n), n);      // exactly enough room
+  EXPECT_EQ(format_sitl_reply(s, buf, n - 1), 0u);  // one short: nothing
 }
 
 SitlParams conventional_map() {
