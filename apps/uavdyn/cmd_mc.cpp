@@ -132,6 +132,45 @@ int check_trajectory_path(const McOptions& opt) {
   return 0;
 }
 
+/// The plan of --trajectories into `plan` (left empty without the option); 2 with the message
+/// ("trajectories: column ...") when a column or option is bad, else 0.
+int make_trajectory_plan(const McOptions& opt, const Ensemble& ensemble, std::optional<TrajectoryPlan>& plan,
+                         bool print) {
+  if (opt.trajectories.empty()) {
+    return 0;
+  }
+  TrajectoryOptions t;
+  if (!opt.trajectory_columns.empty()) {
+    t.columns = opt.trajectory_columns;
+  }
+  t.every_sample = opt.trajectory_every;
+  t.every_run = opt.trajectory_every_run;
+  try {
+    plan.emplace(ensemble.make_trajectory_plan(t));
+  } catch (const ConfigError& e) {
+    if (print) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+    }
+    return 2;
+  }
+  return 0;
+}
+
+/// Writes the trajectory file of `result`; 1 with the message when that fails (a full disk),
+/// which still leaves runs.csv and summary.json to be written.
+int finish_trajectories(TrajectoryFile& trajectories, const EnsembleResult& result) {
+  try {
+    const std::string name = trajectories.finish(result.complete, result.base_seed);
+    if (!result.complete) {
+      std::fprintf(stderr, "error: the trajectories so far are in %s (marked incomplete)\n", name.c_str());
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
 /// Writes runs.csv and summary.json of `result` and returns the exit status (128 + the signal
 /// when the ensemble was stopped). `ranks` > 1 names the MPI ranks in the closing line.
 int write_results(const McOptions& opt, const Ensemble& ensemble, const EnsembleResult& result, int signo,
@@ -180,15 +219,13 @@ int run_mc_ranks(const McOptions& opt) {
   // request, never the default action that would make the launcher kill rank 0 before it writes.
   const StopSignals signals;
   const bool root = world.rank() == 0;
-  if (!opt.trajectories.empty()) {
-    if (root) {
-      std::fprintf(stderr, "error: --trajectories: not available across MPI ranks (fly one process per slice with "
-                           "--first/--runs, each with its own file)\n");
-    }
-    return 2;
-  }
   if (const int code = world.broadcast(root ? check_out_dir(opt) : 0); code != 0) {
     return code;
+  }
+  if (!opt.trajectories.empty()) {
+    if (const int code = world.broadcast(root ? check_trajectory_path(opt) : 0); code != 0) {
+      return code;
+    }
   }
   EnsembleOptions whole;
   whole.first = opt.first;
@@ -217,8 +254,39 @@ int run_mc_ranks(const McOptions& opt) {
     }
     return 1;
   }
+  // Saved trajectories: every rank flies with the plan (the same on every rank: the same scenario
+  // and options), the ranks' samples travel with their runs, and rank 0 alone writes the file,
+  // from the same runs in the same order as one process: the same file byte for byte.
+  std::optional<TrajectoryPlan> plan;
+  if (const int code = world.max_of(make_trajectory_plan(opt, *ensemble, plan, root)); code != 0) {
+    return code;
+  }
+  whole.trajectories = plan ? &*plan : nullptr;
+  std::error_code ec;
+  const bool made_out_dir = root && !std::filesystem::exists(opt.out_dir, ec);
   if (const int code = world.broadcast(root ? make_out_dir(opt) : 0); code != 0) {
     return code;
+  }
+  std::unique_ptr<TrajectoryFile> trajectories;
+  if (plan) {
+    std::exception_ptr file_error;
+    if (root) {
+      try {  // as in one process: after OUT_DIR is made, before any run
+        trajectories = std::make_unique<TrajectoryFile>(opt.trajectories, *plan, opt.first, runs,
+                                                        ensemble->scenario().nominal().input_files);
+      } catch (...) {
+        file_error = std::current_exception();
+        if (made_out_dir) {
+          std::filesystem::remove(opt.out_dir, ec);  // only when still empty
+        }
+      }
+    }
+    if (world.broadcast(file_error ? 1 : 0) != 0) {
+      if (root) {
+        std::rethrow_exception(file_error);  // main() prints it as in one process; exit 1
+      }
+      return 1;
+    }
   }
   Progress progress(root && !opt.quiet && isatty(STDERR_FILENO));
   const RanksOutcome outcome = run_ensemble_across_ranks(
@@ -232,7 +300,15 @@ int run_mc_ranks(const McOptions& opt) {
     const bool stopped = g_stop_request.load() || outcome.signal != 0;
     return stopped ? 128 + (outcome.signal > 0 ? outcome.signal : SIGINT) : 0;
   }
-  return write_results(opt, *ensemble, outcome.result, outcome.signal, world.size());
+  int trajectory_status = 0;
+  if (trajectories) {
+    for (const RunRecord& r : outcome.result.runs) {
+      trajectories->add(r);
+    }
+    trajectory_status = finish_trajectories(*trajectories, outcome.result);
+  }
+  const int status = write_results(opt, *ensemble, outcome.result, outcome.signal, world.size());
+  return status != 0 ? status : trajectory_status;
 }
 #endif
 
@@ -267,17 +343,8 @@ int run_mc(McOptions& opt) {
     if (const int code = check_trajectory_path(opt); code != 0) {
       return code;
     }
-    TrajectoryOptions t;
-    if (!opt.trajectory_columns.empty()) {
-      t.columns = opt.trajectory_columns;
-    }
-    t.every_sample = opt.trajectory_every;
-    t.every_run = opt.trajectory_every_run;
-    try {
-      plan.emplace(ensemble.make_trajectory_plan(t));
-    } catch (const ConfigError& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());  // "trajectories: column ..."
-      return 2;
+    if (const int code = make_trajectory_plan(opt, ensemble, plan, true); code != 0) {
+      return code;
     }
     options.trajectories = &*plan;
   }
@@ -311,18 +378,7 @@ int run_mc(McOptions& opt) {
   }
   const EnsembleResult result = run_ensemble(ensemble, options, &g_stop_request);
   progress.finish();
-  int trajectory_status = 0;
-  if (trajectories) {
-    try {  // a failed trajectory file (a full disk) still leaves runs.csv and summary.json
-      const std::string name = trajectories->finish(result.complete, result.base_seed);
-      if (!result.complete) {
-        std::fprintf(stderr, "error: the trajectories so far are in %s (marked incomplete)\n", name.c_str());
-      }
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
-      trajectory_status = 1;
-    }
-  }
+  const int trajectory_status = trajectories ? finish_trajectories(*trajectories, result) : 0;
   const int status = write_results(opt, ensemble, result, g_signal, 1);
   return status != 0 ? status : trajectory_status;
 }

@@ -15,6 +15,7 @@
 #include <cstring>
 #include <exception>
 #include <limits>
+#include <map>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -81,7 +82,7 @@ int MpiWorld::max_of(int value) const {
 namespace {
 
 // A RunRecord as bytes: run, seed, values (count, doubles), reason, message (length, bytes),
-// t_end, steps, metrics (count, doubles). Same machine representation on every rank (one
+// t_end, steps, metrics (count, doubles), trajectory (count, doubles; 0 when not saved). Same machine representation on every rank (one
 // build on a homogeneous cluster); the doubles travel bit for bit.
 template <class T>
 void put(std::string& b, const T& x) {
@@ -150,6 +151,7 @@ std::string pack(const std::vector<RunRecord>& runs) {
     put(b, r.t_end);
     put(b, static_cast<std::int64_t>(r.steps));
     put_doubles(b, r.metrics);
+    put_doubles(b, r.trajectory);
   }
   return b;
 }
@@ -166,6 +168,7 @@ void unpack(const char* p, const char* end, std::vector<RunRecord>& out) {
     r.t_end = in.get<double>();
     r.steps = static_cast<long>(in.get<std::int64_t>());
     r.metrics = in.doubles();
+    r.trajectory = in.doubles();
     out.push_back(std::move(r));
   }
 }
@@ -215,12 +218,21 @@ RanksOutcome run_ensemble_across_ranks(const MpiWorld& world, const Ensemble& en
   mine.first = begin;
   mine.runs = end - begin;
   mine.threads = whole.threads;
+  mine.trajectories = whole.trajectories;
   if (mine.threads == 0) {
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     mine.threads = std::max(1, cores / std::max(1, world.local_size()));
   }
   std::atomic<long> done_here{0};
-  mine.on_run_done = [&](const RunRecord&, long done, long) { done_here.store(done, std::memory_order_relaxed); };
+  // run_ensemble releases a run's saved samples after on_run_done (called under its lock): kept
+  // here by run index, put back into the records before they travel to rank 0.
+  std::map<long, std::vector<double>> saved;
+  mine.on_run_done = [&](const RunRecord& run, long done, long) {
+    if (!run.trajectory.empty()) {
+      saved[run.run] = run.trajectory;
+    }
+    done_here.store(done, std::memory_order_relaxed);
+  };
 
   EnsembleResult local;
   local.complete = true;
@@ -269,6 +281,11 @@ RanksOutcome run_ensemble_across_ranks(const MpiWorld& world, const Ensemble& en
   long totals[3] = {0, 0, 0};
   MPI_Reduce(counts, totals, 2, MPI_LONG, MPI_SUM, 0, MPI_COMM_WORLD);
   MPI_Reduce(&counts[2], &totals[2], 1, MPI_LONG, MPI_MIN, 0, MPI_COMM_WORLD);
+  for (RunRecord& run : local.runs) {
+    if (const auto it = saved.find(run.run); it != saved.end()) {
+      run.trajectory = std::move(it->second);
+    }
+  }
   std::vector<RunRecord> all = gather_runs(world, local.runs);
   if (world.rank() != 0) {
     return out;

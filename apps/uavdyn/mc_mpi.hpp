@@ -46,7 +46,9 @@ class MpiWorld {
 
 /// How the ranks' ensemble ended.
 struct RanksOutcome {
-  EnsembleResult result;  ///< on rank 0: every run of every rank, in run order; elsewhere empty
+  /// On rank 0: every run of every rank, in run order, each with its saved samples
+  /// (RunRecord::trajectory) when whole.trajectories keeps it; elsewhere empty.
+  EnsembleResult result;
   int signal = 0;         ///< the largest signal number a rank was stopped by (0: none)
   bool failed = false;    ///< a rank's run_ensemble threw (that rank printed the message)
 };

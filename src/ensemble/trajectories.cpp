@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstddef>
+#include <limits>
 
 #include "uavdyn/core/closest_name.hpp"
 #include "uavdyn/core/error.hpp"
@@ -68,6 +70,16 @@ double TrajectoryPlan::bytes(long first, long runs) const {
          static_cast<double>(names_.size()) * 8.0;
 }
 
+void check_trajectory_bytes(const TrajectoryPlan& plan, long first, long runs) {
+  if (const double bytes = plan.bytes(first, runs); bytes > kMaxTrajectoryBytes) {
+    throw ConfigError(fmt::format("trajectories: {} saved runs x {} samples x {} columns x 8 bytes = {:.4g} bytes: "
+                                  "more than the {:.4g} bytes a trajectory file may hold (save every k-th sample "
+                                  "or every m-th run, or fewer columns)",
+                                  plan.saved_runs(first, runs), plan.max_samples(), plan.columns().size(), bytes,
+                                  kMaxTrajectoryBytes));
+  }
+}
+
 TrajectoryRecorder::TrajectoryRecorder(const TrajectoryPlan& plan, std::vector<double>& out)
     : plan_(&plan), out_(&out), capacity_(static_cast<std::size_t>(plan.max_samples()) * plan.columns().size()) {
   out.clear();
@@ -84,6 +96,44 @@ void TrajectoryRecorder::add(const double* row) {
   for (const long c : plan_->indices()) {
     out_->push_back(row[c]);
   }
+}
+
+TrajectorySet::TrajectorySet(const TrajectoryPlan& plan, long first, long runs)
+    : plan_(&plan), first_(first), runs_(runs) {
+  const long m = plan.every_run();
+  first_saved_ = (first + m - 1) / m * m;
+  const long n = plan.saved_runs(first, runs);
+  rows_.resize(static_cast<std::size_t>(n));
+  ended_.assign(static_cast<std::size_t>(n), 0);
+}
+
+void TrajectorySet::add(long run, const std::vector<double>& samples) {
+  if (!plan_->keeps(run) || run < first_ || run >= first_ + runs_) {
+    return;
+  }
+  const auto i = static_cast<std::size_t>((run - first_saved_) / plan_->every_run());
+  rows_[i] = samples;
+  ended_[i] = 1;
+}
+
+TrajectorySet::Cube TrajectorySet::take_cube() {
+  Cube c;
+  c.columns = plan_->columns().size();
+  std::vector<std::vector<double>> rows;
+  for (std::size_t i = 0; i < rows_.size(); ++i) {
+    if (ended_[i]) {
+      c.run.push_back(first_saved_ + static_cast<long>(i) * plan_->every_run());
+      c.samples_per_run.push_back(static_cast<long>(rows_[i].size() / c.columns));
+      c.samples = std::max(c.samples, rows_[i].size() / c.columns);
+      rows.push_back(std::move(rows_[i]));
+    }
+  }
+  c.runs = rows.size();
+  c.values.assign(c.runs * c.samples * c.columns, std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t i = 0; i < c.runs; ++i) {
+    std::copy(rows[i].begin(), rows[i].end(), c.values.begin() + static_cast<std::ptrdiff_t>(i * c.samples * c.columns));
+  }
+  return c;
 }
 
 }  // namespace uavdyn

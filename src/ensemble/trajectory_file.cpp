@@ -75,7 +75,9 @@ void write_strings(hid_t where, const char* name, const std::vector<std::string>
 
 hid_t make_dataset(hid_t file, const char* name, hid_t type, const std::vector<hsize_t>& dims, const void* data) {
   const Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose, "a space");
-  const hid_t set = H5Dcreate2(file, name, type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset creation properties");
+  check(H5Pset_obj_track_times(dcpl.get(), 0), "the dataset's time tracking");  // see build_image
+  const hid_t set = H5Dcreate2(file, name, type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT);
   if (set < 0) {
     throw std::runtime_error(fmt::format("trajectories: HDF5 could not create {}", name));
   }
@@ -87,28 +89,23 @@ hid_t make_dataset(hid_t file, const char* name, hid_t type, const std::vector<h
 }
 
 /// The HDF5 image of the file in memory (the core driver without a backing store).
-std::vector<unsigned char> build_image(const TrajectoryPlan& plan, const std::vector<std::vector<double>>& rows,
-                                       const std::vector<std::int64_t>& run_index, bool complete, long first,
-                                       long runs, std::uint64_t base_seed) {
+std::vector<unsigned char> build_image(const TrajectoryPlan& plan, const TrajectorySet::Cube& cube, bool complete,
+                                       long first, long runs, std::uint64_t base_seed) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are thrown, not printed
-  const std::size_t C = plan.columns().size();
-  std::size_t S = 1;
-  std::vector<std::int64_t> samples;
-  for (const auto& r : rows) {
-    samples.push_back(static_cast<std::int64_t>(r.size() / C));
-    S = std::max(S, r.size() / C);
-  }
-  const std::size_t R = rows.size();
-  std::vector<double> cube(R * S * C, std::numeric_limits<double>::quiet_NaN());
-  for (std::size_t i = 0; i < R; ++i) {
-    std::copy(rows[i].begin(), rows[i].end(), cube.begin() + static_cast<std::ptrdiff_t>(i * S * C));
-  }
+  const std::size_t R = cube.runs, S = cube.samples, C = cube.columns;
+  const std::vector<std::int64_t> run_index(cube.run.begin(), cube.run.end());
+  const std::vector<std::int64_t> samples(cube.samples_per_run.begin(), cube.samples_per_run.end());
   const Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "file access properties");
   check(H5Pset_fapl_core(fapl.get(), 1 << 20, 0), "the core driver");
-  const Handle file(H5Fcreate("uavdyn-trajectories.h5", H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose,
+  // No creation and modification times in the objects' headers (HDF5 stores them by default):
+  // the same runs give the same file byte for byte, whenever and on however many threads or MPI
+  // ranks they were flown (issue #16).
+  const Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose, "file creation properties");
+  check(H5Pset_obj_track_times(fcpl.get(), 0), "the file's time tracking");
+  const Handle file(H5Fcreate("uavdyn-trajectories.h5", H5F_ACC_TRUNC, fcpl.get(), fapl.get()), H5Fclose,
                     "the file in memory");
   {
-    const Handle set(make_dataset(file.get(), "trajectories", H5T_NATIVE_DOUBLE, {R, S, C}, cube.data()), H5Dclose,
+    const Handle set(make_dataset(file.get(), "trajectories", H5T_NATIVE_DOUBLE, {R, S, C}, cube.values.data()), H5Dclose,
                      "trajectories");
     write_strings(set.get(), "columns", plan.columns());
     const Handle r(make_dataset(file.get(), "run", H5T_NATIVE_INT64, {R}, run_index.data()), H5Dclose, "run");
@@ -145,7 +142,7 @@ bool trajectory_files_supported() { return false; }
 
 TrajectoryFile::TrajectoryFile(const std::string& path, const TrajectoryPlan& plan, long first, long runs,
                                const std::vector<std::string>& inputs)
-    : plan_(&plan), first_(first), runs_(runs) {
+    : set_(plan, first, runs) {
 #ifdef UAVDYN_HAVE_HDF5
   (void)hdf5::loaded();  // built with HDF5 but the library cannot be loaded: say why
 #endif
@@ -153,43 +150,18 @@ TrajectoryFile::TrajectoryFile(const std::string& path, const TrajectoryPlan& pl
     throw std::runtime_error("trajectories: this uavdyn was built without HDF5 (install libhdf5-dev and configure "
                              "with -DUAVDYN_WITH_HDF5=ON)");
   }
-  if (const double bytes = plan.bytes(first, runs); bytes > kMaxTrajectoryBytes) {
-    throw ConfigError(fmt::format("trajectories: {} saved runs x {} samples x {} columns x 8 bytes = {:.4g} bytes: "
-                                  "more than the {:.4g} bytes a trajectory file may hold (save every k-th sample "
-                                  "or every m-th run, or fewer columns)",
-                                  plan.saved_runs(first, runs), plan.max_samples(), plan.columns().size(), bytes,
-                                  kMaxTrajectoryBytes));
-  }
-  const long m = plan.every_run();
-  first_saved_ = (first + m - 1) / m * m;
-  const long n = plan.saved_runs(first, runs);
-  rows_.resize(static_cast<std::size_t>(n));
-  ended_.assign(static_cast<std::size_t>(n), 0);
+  check_trajectory_bytes(plan, first, runs);
   out_ = std::make_unique<OutputFile>(path, inputs);
 }
 
 TrajectoryFile::~TrajectoryFile() = default;
 
-void TrajectoryFile::add(const RunRecord& run) {
-  if (!plan_->keeps(run.run) || run.run < first_ || run.run >= first_ + runs_) {
-    return;
-  }
-  const auto i = static_cast<std::size_t>((run.run - first_saved_) / plan_->every_run());
-  rows_[i] = run.trajectory;
-  ended_[i] = 1;
-}
+void TrajectoryFile::add(const RunRecord& run) { set_.add(run.run, run.trajectory); }
 
 std::string TrajectoryFile::finish(bool complete, std::uint64_t base_seed) {
 #ifdef UAVDYN_HAVE_HDF5
-  std::vector<std::vector<double>> rows;
-  std::vector<std::int64_t> index;
-  for (std::size_t i = 0; i < rows_.size(); ++i) {
-    if (ended_[i]) {
-      rows.push_back(std::move(rows_[i]));
-      index.push_back(static_cast<std::int64_t>(first_saved_ + static_cast<long>(i) * plan_->every_run()));
-    }
-  }
-  const std::vector<unsigned char> image = build_image(*plan_, rows, index, complete, first_, runs_, base_seed);
+  const std::vector<unsigned char> image =
+      build_image(set_.plan(), set_.take_cube(), complete, set_.first(), set_.runs(), base_seed);
   // A short write sets the stream's error flag, which commit() reports with the system's reason.
   (void)std::fwrite(image.data(), 1, image.size(), out_->stream());
   if (complete) {

@@ -1,8 +1,8 @@
 # uavdyn mc across MPI ranks (added to CTest only when the CLI is built with MPI): runs.csv and
 # summary.json of `mpirun -n 2` and of `mpirun -n 3` (uneven blocks, --first) are byte for byte
 # those of one threaded process, except the three timing keys of summary.json (wall_s,
-# runs_per_s, aircraft_steps_per_s); a bad scenario is one message and a nonzero exit; SIGTERM on
-# one rank leaves the results so far, marked incomplete.
+# runs_per_s, aircraft_steps_per_s), and so is the --trajectories HDF5 file; a bad scenario is one
+# message and a nonzero exit; SIGTERM on one rank leaves the results so far, marked incomplete.
 source "$(dirname "${BASH_SOURCE[0]}")/common.bash" "$@"
 
 MPIEXEC=${UAVDYN_MPIEXEC:-mpirun}
@@ -72,6 +72,50 @@ same_output "$TMP/one" "$TMP/two"
 run_cmd "$TMP/out" "$TMP/err" mpi 3 mc "$TMP/drop.yaml" -o "$TMP/three" --first 2 --runs 7 --threads 1 --quiet </dev/null
 [[ $RC == 0 ]] || fail "mpirun -n 3 exited $RC: $(cat "$TMP/err")"
 same_output "$TMP/one3" "$TMP/three"
+
+# Saved trajectories (--trajectories): rank 0 writes the HDF5 file of one process byte for byte
+# (the file carries no times, so files made at different moments compare), with saved runs on
+# both sides of the ranks' block boundary (every 2nd run of 9: 0, 2 | 4, 6, 8); a bad column is
+# one message and exit 2 before any run.
+traj() { # traj DIR FILE ARGS...: the trajectory options of these cases
+  local d=$1 f=$2
+  shift 2
+  echo "$@" -o "$d" --trajectories "$f" --trajectory-columns h_m,v_down_mps --trajectory-every 2 \
+    --trajectory-every-run 2 --quiet
+}
+# shellcheck disable=SC2046
+run_cmd "$TMP/out" "$TMP/err" "$UAVDYN" mc "$TMP/drop.yaml" $(traj "$TMP/onet" "$TMP/one.h5" --threads 2) </dev/null
+if grep -q 'built without HDF5' "$TMP/err"; then
+  echo "(built without HDF5: no trajectory case)"
+else
+  [[ $RC == 0 ]] || fail "one process with --trajectories exited $RC: $(cat "$TMP/err")"
+  # shellcheck disable=SC2046
+  run_cmd "$TMP/out" "$TMP/err" mpi 2 mc "$TMP/drop.yaml" $(traj "$TMP/twot" "$TMP/two.h5" --threads 1) </dev/null
+  [[ $RC == 0 ]] || fail "mpirun -n 2 with --trajectories exited $RC: $(cat "$TMP/err")"
+  cmp "$TMP/one.h5" "$TMP/two.h5" || fail "the trajectory file of 2 ranks differs from one process's"
+  same_output "$TMP/onet" "$TMP/twot"
+  # What the file holds, read independently of uavdyn (when h5py is there): runs 0, 2, 4, 6, 8.
+  if /usr/bin/python3 -c 'import h5py' 2>/dev/null; then
+    /usr/bin/python3 - "$TMP/two.h5" <<'PY' || fail "the 2-rank trajectory file's content"
+import sys
+import h5py, numpy as np
+with h5py.File(sys.argv[1], "r") as f:
+    assert list(f["run"][:]) == [0, 2, 4, 6, 8], f["run"][:]
+    assert f.attrs["first"] == 0 and f.attrs["runs_requested"] == 9 and f.attrs["complete"] == 1
+    assert [str(c) for c in f["trajectories"].attrs["columns"]] == ["time_s", "h_m", "v_down_mps"]
+    t, n = f["trajectories"][:], f["samples"][:]
+    assert t.shape == (5, n.max(), 3) and (n >= 3).all(), (t.shape, n)
+    for i in range(5):  # every 2nd sample of the 10 Hz log: 0.2 s apart until the ground contact
+        np.testing.assert_allclose(t[i, : n[i] - 1, 0], 0.2 * np.arange(n[i] - 1), rtol=0, atol=1e-12)
+PY
+  fi
+  run_cmd "$TMP/out" "$TMP/err" mpi 2 mc "$TMP/drop.yaml" -o "$TMP/badt" --trajectories "$TMP/bad.h5" \
+    --trajectory-columns h_mm --quiet </dev/null
+  [[ $RC == 2 ]] || fail "a bad trajectory column exited $RC under mpirun"
+  [[ $(grep -c "^error: trajectories: column 'h_mm' is not a log column (did you mean 'h_m'?)" "$TMP/err") == 1 ]] ||
+    fail "expected the column error once: $(cat "$TMP/err")"
+  [[ ! -e $TMP/badt && ! -e $TMP/bad.h5 ]] || fail "a bad trajectory column left outputs"
+fi
 
 # A bad scenario: the usual message once (rank 0), a nonzero exit, no output folder.
 sed 's/distribution: uniform/distribution: unifrm/' "$TMP/drop.yaml" >"$TMP/bad.yaml"

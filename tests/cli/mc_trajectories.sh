@@ -54,6 +54,13 @@ read -r seed down < <(awk -F, '$1 == "2" {print $2, $3}' "$TMP/mc/runs.csv")
 sed -e "s/down_m: -20}/down_m: $down}/" -e "s/step_s: 0.01}/step_s: 0.01, seed: $seed}/" "$TMP/drop.yaml" >"$TMP/run2.yaml"
 "$UAVDYN" sim "$TMP/run2.yaml" -o "$TMP/run2.csv" -q
 
+# The file carries no creation or modification times: the same ensemble flown again a second
+# later, on another number of threads, gives the same bytes.
+sleep 1.1
+"$UAVDYN" mc "$TMP/drop.yaml" -o "$TMP/mc_again" --trajectories "$TMP/t_again.h5" --threads 1 \
+  --trajectory-columns h_m,gust_u_mps,gust_w_mps,v_down_mps -q </dev/null || fail "mc again"
+cmp "$TMP/t.h5" "$TMP/t_again.h5" || fail "the same ensemble wrote a different trajectory file"
+
 [[ -n $PY ]] || fail "no python3 with h5py and numpy (Debian: python3-h5py, scripts/install-deps.sh)"
 "$PY" - "$TMP" <<'PY' || fail "the trajectory file disagrees with the layout or with uavdyn sim"
 import csv, sys

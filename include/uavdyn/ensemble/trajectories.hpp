@@ -56,6 +56,10 @@ class TrajectoryPlan {
   long max_samples_ = 0;
 };
 
+/// Throws ConfigError when plan.bytes(first, runs) exceeds kMaxTrajectoryBytes (naming the saved
+/// runs, samples and columns, and how to save fewer).
+void check_trajectory_bytes(const TrajectoryPlan& plan, long first, long runs);
+
 /// Records one run's saved samples: reserve() at the run's start (allocates), add() per logged
 /// row (no allocation: it never grows past max_samples).
 class TrajectoryRecorder {
@@ -70,6 +74,40 @@ class TrajectoryRecorder {
   std::vector<double>* out_;
   std::size_t capacity_;
   long seen_ = 0;
+};
+
+/// The saved samples of an ensemble's runs gathered in run order, whatever order they end in:
+/// what TrajectoryFile writes and `uavdyn.monte_carlo(trajectories=...)` returns.
+class TrajectorySet {
+ public:
+  /// For runs [first, first + runs) of `plan` (which must outlive it).
+  TrajectorySet(const TrajectoryPlan& plan, long first, long runs);
+
+  /// A run that ended, with its samples (row-major, samples x columns; RunRecord::trajectory).
+  /// Ignored when the plan does not save the run or it is outside the range.
+  void add(long run, const std::vector<double>& samples);
+
+  /// The saved runs that ended as one block (the HDF5 file's datasets).
+  struct Cube {
+    std::size_t runs = 0;     ///< R: saved runs that ended
+    std::size_t samples = 1;  ///< S: the most samples of any of them (at least 1)
+    std::size_t columns = 0;  ///< C: plan.columns().size()
+    std::vector<double> values;         ///< [R, S, C] row-major, NaN past a run's last sample
+    std::vector<long> run;              ///< [R] run index of each row, ascending
+    std::vector<long> samples_per_run;  ///< [R] samples of each row
+  };
+  /// The cube of the runs added so far (moves their samples out: call once).
+  Cube take_cube();
+
+  const TrajectoryPlan& plan() const { return *plan_; }
+  long first() const { return first_; }
+  long runs() const { return runs_; }
+
+ private:
+  const TrajectoryPlan* plan_;
+  long first_, runs_, first_saved_;
+  std::vector<std::vector<double>> rows_;  // per saved run, in run order
+  std::vector<char> ended_;
 };
 
 }  // namespace uavdyn

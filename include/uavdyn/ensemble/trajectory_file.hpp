@@ -53,10 +53,7 @@ class TrajectoryFile {
   std::string finish(bool complete, std::uint64_t base_seed);
 
  private:
-  const TrajectoryPlan* plan_;
-  long first_, runs_, first_saved_;
-  std::vector<std::vector<double>> rows_;  // per saved run, in run order
-  std::vector<char> ended_;
+  TrajectorySet set_;
   std::unique_ptr<OutputFile> out_;
 };
 

@@ -37,12 +37,15 @@ struct Library {
   decltype(&::H5Dclose) Dclose = nullptr;
   decltype(&::H5Pcreate) Pcreate = nullptr;
   decltype(&::H5Pset_fapl_core) Pset_fapl_core = nullptr;
+  decltype(&::H5Pset_obj_track_times) Pset_obj_track_times = nullptr;
   decltype(&::H5Pclose) Pclose = nullptr;
   decltype(&::H5Fcreate) Fcreate = nullptr;
   decltype(&::H5Fflush) Fflush = nullptr;
   decltype(&::H5Fget_file_image) Fget_file_image = nullptr;
   decltype(&::H5Fclose) Fclose = nullptr;
   hid_t* P_CLS_FILE_ACCESS_ID_g = nullptr;
+  hid_t* P_CLS_FILE_CREATE_ID_g = nullptr;
+  hid_t* P_CLS_DATASET_CREATE_ID_g = nullptr;
   hid_t* T_C_S1_g = nullptr;
   hid_t* T_NATIVE_UCHAR_g = nullptr;
   hid_t* T_NATIVE_DOUBLE_g = nullptr;
@@ -81,12 +84,15 @@ struct Library {
     get(Dclose, "H5Dclose");
     get(Pcreate, "H5Pcreate");
     get(Pset_fapl_core, "H5Pset_fapl_core");
+    get(Pset_obj_track_times, "H5Pset_obj_track_times");
     get(Pclose, "H5Pclose");
     get(Fcreate, "H5Fcreate");
     get(Fflush, "H5Fflush");
     get(Fget_file_image, "H5Fget_file_image");
     get(Fclose, "H5Fclose");
     get(P_CLS_FILE_ACCESS_ID_g, "H5P_CLS_FILE_ACCESS_ID_g");
+    get(P_CLS_FILE_CREATE_ID_g, "H5P_CLS_FILE_CREATE_ID_g");
+    get(P_CLS_DATASET_CREATE_ID_g, "H5P_CLS_DATASET_CREATE_ID_g");
     get(T_C_S1_g, "H5T_C_S1_g");
     get(T_NATIVE_UCHAR_g, "H5T_NATIVE_UCHAR_g");
     get(T_NATIVE_DOUBLE_g, "H5T_NATIVE_DOUBLE_g");
@@ -135,12 +141,15 @@ inline const Library& loaded() {
 #define H5Dclose (::uavdyn::hdf5::loaded().Dclose)
 #define H5Pcreate (::uavdyn::hdf5::loaded().Pcreate)
 #define H5Pset_fapl_core (::uavdyn::hdf5::loaded().Pset_fapl_core)
+#define H5Pset_obj_track_times (::uavdyn::hdf5::loaded().Pset_obj_track_times)
 #define H5Pclose (::uavdyn::hdf5::loaded().Pclose)
 #define H5Fcreate (::uavdyn::hdf5::loaded().Fcreate)
 #define H5Fflush (::uavdyn::hdf5::loaded().Fflush)
 #define H5Fget_file_image (::uavdyn::hdf5::loaded().Fget_file_image)
 #define H5Fclose (::uavdyn::hdf5::loaded().Fclose)
 #define H5P_CLS_FILE_ACCESS_ID_g (*::uavdyn::hdf5::loaded().P_CLS_FILE_ACCESS_ID_g)
+#define H5P_CLS_FILE_CREATE_ID_g (*::uavdyn::hdf5::loaded().P_CLS_FILE_CREATE_ID_g)
+#define H5P_CLS_DATASET_CREATE_ID_g (*::uavdyn::hdf5::loaded().P_CLS_DATASET_CREATE_ID_g)
 #define H5T_C_S1_g (*::uavdyn::hdf5::loaded().T_C_S1_g)
 #define H5T_NATIVE_UCHAR_g (*::uavdyn::hdf5::loaded().T_NATIVE_UCHAR_g)
 #define H5T_NATIVE_DOUBLE_g (*::uavdyn::hdf5::loaded().T_NATIVE_DOUBLE_g)

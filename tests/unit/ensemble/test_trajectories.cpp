@@ -62,6 +62,40 @@ TEST(TrajectoryPlan, SavedRunsCountsTheMultiplesInTheRange) {
   EXPECT_EQ(p.bytes(0, 10), 3.0 * 10 * 2 * 8);  // runs 0, 4, 8 x 10 samples x 2 columns x 8 bytes
 }
 
+TEST(TrajectorySet, GathersTheSavedRunsInRunOrderNaNPadded) {
+  // Runs [3, 10) with every 3rd run saved: 3, 6, 9. They end out of order, run 5 is not saved, run
+  // 12 is outside the range; run 9 never ends (an interrupted ensemble), so it has no row.
+  const TrajectoryPlan p(columns({"h_m"}, 1, 3), kColumns, 10);  // columns time_s, h_m
+  TrajectorySet set(p, 3, 7);
+  set.add(6, {0.0, 100.0, 0.5, 90.0, 1.0, 80.0});  // 3 samples
+  set.add(5, {9.0, 9.0});
+  set.add(12, {9.0, 9.0});
+  set.add(3, {0.0, 50.0});  // 1 sample
+  const TrajectorySet::Cube c = set.take_cube();
+  EXPECT_EQ(c.runs, 2u);
+  EXPECT_EQ(c.samples, 3u);
+  EXPECT_EQ(c.columns, 2u);
+  EXPECT_EQ(c.run, (std::vector<long>{3, 6}));
+  EXPECT_EQ(c.samples_per_run, (std::vector<long>{1, 3}));
+  ASSERT_EQ(c.values.size(), 12u);
+  EXPECT_EQ(c.values[0], 0.0);  // run 3: its one sample, then NaN
+  EXPECT_EQ(c.values[1], 50.0);
+  for (std::size_t i = 2; i < 6; ++i) {
+    EXPECT_TRUE(std::isnan(c.values[i])) << i;
+  }
+  EXPECT_EQ(std::vector<double>(c.values.begin() + 6, c.values.end()),
+            (std::vector<double>{0.0, 100.0, 0.5, 90.0, 1.0, 80.0}));
+}
+
+TEST(TrajectorySet, NoRunEndedGivesAnEmptyCube) {
+  const TrajectoryPlan p(columns({"h_m"}), kColumns, 10);
+  TrajectorySet set(p, 0, 4);
+  const TrajectorySet::Cube c = set.take_cube();
+  EXPECT_EQ(c.runs, 0u);
+  EXPECT_EQ(c.samples, 1u);  // an HDF5 dataset [0, 1, C], as the file always wrote
+  EXPECT_TRUE(c.values.empty() && c.run.empty());
+}
+
 TEST(TrajectoryRecorder, KeepsEveryKthRowWithoutAllocating) {
   const TrajectoryPlan p(columns({"h_m"}, 2), kColumns, 5);
   std::vector<double> out;
