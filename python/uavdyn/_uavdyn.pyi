@@ -514,11 +514,17 @@ class Guidance:
 # ---- ensemble --------------------------------------------------------------------------------
 def monte_carlo(
     scenario_path: Union[str, os.PathLike[str]], runs: Optional[int] = None, threads: Optional[int] = None,
-    first: int = 0
+    first: int = 0, trajectories: Union[None, bool, dict[str, Any]] = None
 ) -> dict[str, Any]:
     """Runs [first, first + runs) of the file's monte_carlo section, the GIL released. Returns
     {"runs": {"run", "seed", <drawn paths>, "reason", "message", "t_end_s", "steps", <metrics>}
     (NumPy columns; reason and message lists of str), "summary": summary.json as a dict}.
+    trajectories (True: the defaults of `uavdyn mc --trajectories`; or a dict of "columns"
+    (list of log columns), "every_sample", "every_run" as --trajectory-columns,
+    --trajectory-every, --trajectory-every-run) adds "trajectories": the HDF5 file's datasets
+    and attributes by their names ("trajectories" float64 (R, S, C) NaN-padded, "columns",
+    "run" and "samples" int64 (R,), "format", "complete", "first", "runs_requested",
+    "every_sample", "every_run", "base_seed").
     Ctrl-C (SIGINT) stops the runs between two steps and raises KeyboardInterrupt."""
 
 class BatchStepper:
