@@ -3,13 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <limits>
 
-#include "uavdyn/core/closest_name.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/daveml/units.hpp"
+#include "uavdyn/daveml/variable_lookup.hpp"
 
 namespace uavdyn {
 
@@ -61,36 +60,7 @@ constexpr OutputName kOutputs[] = {
 };
 static_assert(std::size(kOutputs) == kDavemlOutputCount);
 
-bool same_name(std::string_view a, std::string_view b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
-         });
-}
-
 bool is_coefficient(DavemlOutput o) { return o >= DavemlOutput::C_X && o <= DavemlOutput::C_n; }
-
-/// The slot of a model variable named by an override (varID, else name), with a did-you-mean.
-int find_override(const daveml::Program& program, const std::string& what, const std::string& prefix) {
-  if (const auto slot = program.find(what)) {
-    return *slot;
-  }
-  std::vector<std::string> candidates;
-  for (int i = 0; i < program.variable_count(); ++i) {
-    candidates.push_back(program.variable(i).id);
-    candidates.push_back(program.variable(i).name);
-  }
-  const auto guess = find_closest_name(what, candidates);
-  throw ConfigError(fmt::format("{} '{}': the model {} has no such variable (varID or name){}", prefix, what,
-                                program.file(), guess ? fmt::format(" (did you mean '{}'?)", *guess) : ""));
-}
-
-daveml::SiConversion conversion(const daveml::VariableInfo& v, const std::string& prefix) {
-  try {
-    return daveml::si_conversion(v.units);
-  } catch (const ConfigError& e) {
-    throw ConfigError(fmt::format("{}: variable '{}' ({}): {}", prefix, v.id, v.name, e.what()));
-  }
-}
 
 std::atomic<std::uint64_t> next_id{1};
 
@@ -141,7 +111,7 @@ void DavemlForcesParams::validate(const std::string& prefix) const {
   const auto check = [&](const auto& list, const char* key) {
     std::vector<int> seen;
     for (const auto& [var, q] : list) {
-      const int slot = find_override(model->program, var, fmt::format("{}.{}", prefix, key));
+      const int slot = daveml::find_variable(model->program, var, fmt::format("{}.{}", prefix, key));
       if (std::find(seen.begin(), seen.end(), slot) != seen.end()) {
         throw ConfigError(fmt::format("{}.{} '{}': the variable is mapped twice", prefix, key, var));
       }
@@ -165,7 +135,7 @@ DavemlForces::DavemlForces(const DavemlForcesParams& params, const ReferenceGeom
   std::vector<DavemlInput> in_of(static_cast<std::size_t>(n), DavemlInput::none);
   for (int slot : program.inputs()) {
     for (const InputName& q : kInputs) {
-      if (q.q != DavemlInput::none && same_name(program.variable(slot).name, q.standard)) {
+      if (q.q != DavemlInput::none && daveml::same_standard_name(program.variable(slot).name, q.standard)) {
         in_of[static_cast<std::size_t>(slot)] = q.q;
       }
     }
@@ -174,7 +144,7 @@ DavemlForces::DavemlForces(const DavemlForcesParams& params, const ReferenceGeom
     return std::find(program.inputs().begin(), program.inputs().end(), slot) != program.inputs().end();
   };
   for (const auto& [var, q] : params.inputs) {
-    const int slot = find_override(program, var, prefix + ".inputs");
+    const int slot = daveml::find_variable(program, var, prefix + ".inputs");
     if (!is_input(slot)) {
       throw ConfigError(
           fmt::format("{}.inputs '{}': the model computes this variable; only its inputs can be fed", prefix, var));
@@ -193,7 +163,7 @@ DavemlForces::DavemlForces(const DavemlForcesParams& params, const ReferenceGeom
       }
       continue;
     }
-    const daveml::SiConversion c = conversion(v, prefix + ".inputs");
+    const daveml::SiConversion c = daveml::si_conversion_of(v, prefix + ".inputs");
     in_.push_back({slot, q, 1.0 / c.scale, c.offset});
   }
 
@@ -205,13 +175,14 @@ DavemlForces::DavemlForces(const DavemlForcesParams& params, const ReferenceGeom
         continue;
       }
       const std::string& name = program.variable(slot).name;
-      if (same_name(name, o.aero) || (!o.thrust.empty() && same_name(name, o.thrust))) {
+      if (daveml::same_standard_name(name, o.aero) ||
+          (!o.thrust.empty() && daveml::same_standard_name(name, o.thrust))) {
         out_of[static_cast<std::size_t>(slot)] = o.o;
       }
     }
   }
   for (const auto& [var, o] : params.outputs) {
-    out_of[static_cast<std::size_t>(find_override(program, var, prefix + ".outputs"))] = o;
+    out_of[static_cast<std::size_t>(daveml::find_variable(program, var, prefix + ".outputs"))] = o;
   }
   for (int slot = 0; slot < n; ++slot) {
     const DavemlOutput o = out_of[static_cast<std::size_t>(slot)];
@@ -231,7 +202,7 @@ DavemlForces::DavemlForces(const DavemlForcesParams& params, const ReferenceGeom
                       "the model writes '{}'",
                       prefix, v.id, to_string(o), v.units));
     }
-    const daveml::SiConversion c = conversion(v, prefix + ".outputs");
+    const daveml::SiConversion c = daveml::si_conversion_of(v, prefix + ".outputs");
     out_.push_back({slot, o, c.scale, c.offset});
   }
   if (out_.empty()) {
@@ -250,7 +221,7 @@ DavemlForces::DavemlForces(const DavemlForcesParams& params, const ReferenceGeom
   for (const auto& [ref, ours] : refs) {
     for (int slot = 0; slot < n; ++slot) {
       const daveml::VariableInfo& v = program.variable(slot);
-      if (!same_name(v.name, ref)) {
+      if (!daveml::same_standard_name(v.name, ref)) {
         continue;
       }
       const double theirs = daveml::to_si(data.values[static_cast<std::size_t>(slot)], v.units);

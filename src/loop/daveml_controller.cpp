@@ -4,12 +4,11 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 
-#include "uavdyn/core/closest_name.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/daveml/units.hpp"
+#include "uavdyn/daveml/variable_lookup.hpp"
 #include "uavdyn/math/euler.hpp"
 #include "uavdyn/vocabulary/state_vector.hpp"
 
@@ -33,33 +32,13 @@ constexpr std::string_view kOutNames[] = {"elevatorDeflection", "aileronDeflecti
 /// Sea-level density of the standard atmosphere (kg/m^3), for the equivalent airspeed.
 constexpr double kRho0 = 1.225;
 
-bool same_name(std::string_view a, std::string_view b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
-         });
-}
-
-int find_var(const daveml::Program& program, const std::string& what, const std::string& prefix) {
-  if (const auto slot = program.find(what)) {
-    return *slot;
-  }
-  std::vector<std::string> candidates;
-  for (int i = 0; i < program.variable_count(); ++i) {
-    candidates.push_back(program.variable(i).id);
-    candidates.push_back(program.variable(i).name);
-  }
-  const auto guess = find_closest_name(what, candidates);
-  throw ConfigError(fmt::format("{} '{}': the model {} has no such variable (varID or name){}", prefix, what,
-                                program.file(), guess ? fmt::format(" (did you mean '{}'?)", *guess) : ""));
-}
-
 bool is_input(const daveml::Program& program, int slot) {
   return std::find(program.inputs().begin(), program.inputs().end(), slot) != program.inputs().end();
 }
 
 DavemlFeedback feedback_of(const daveml::VariableInfo& v) {
   for (int i = 1; i < kDavemlFeedbackCount - 1; ++i) {
-    if (same_name(v.name, kFeedNames[i - 1])) {
+    if (daveml::same_standard_name(v.name, kFeedNames[i - 1])) {
       return static_cast<DavemlFeedback>(i);
     }
   }
@@ -91,7 +70,7 @@ void DavemlControllerParams::validate(const std::string& prefix) const {
   }
   const daveml::Program& program = model->program;
   const auto check = [&](const std::string& var, double value, const std::string& where) {
-    const int slot = find_var(program, var, where);
+    const int slot = daveml::find_variable(program, var, where);
     if (!is_input(program, slot)) {
       throw ConfigError(fmt::format("{} '{}': the model computes this variable; only an input can be set", where, var));
     }
@@ -156,30 +135,20 @@ DavemlController::DavemlController(const DavemlControllerParams& params)
       }
       continue;
     }
-    daveml::SiConversion c;
-    try {
-      c = daveml::si_conversion(v.units);
-    } catch (const ConfigError& e) {
-      throw ConfigError(fmt::format("controller: input '{}' ({}): {}", v.id, v.name, e.what()));
-    }
+    const daveml::SiConversion c = daveml::si_conversion_of(v, "controller: input");
     feeds_.push_back({slot, f, 1.0 / c.scale, c.offset});
   }
   for (int k = 0; k < 4; ++k) {
     int found = -1;
     for (int slot : program.outputs()) {
-      if (same_name(program.variable(slot).name, kOutNames[k])) {
+      if (daveml::same_standard_name(program.variable(slot).name, kOutNames[k])) {
         found = slot;
       }
     }
     if (found < 0) {
       continue;
     }
-    double scale = 1.0;
-    try {
-      scale = daveml::si_conversion(program.variable(found).units).scale;
-    } catch (const ConfigError& e) {
-      throw ConfigError(fmt::format("controller: output '{}': {}", program.variable(found).id, e.what()));
-    }
+    const double scale = daveml::si_conversion_of(program.variable(found), "controller: output").scale;
     outs_.push_back({found, k, scale});
   }
   if (outs_.empty()) {
@@ -192,7 +161,7 @@ DavemlController::DavemlController(const DavemlControllerParams& params)
 }
 
 int DavemlController::find_input(const std::string& id_or_name) const {
-  const int slot = find_var(model_->program, id_or_name, "controller");
+  const int slot = daveml::find_variable(model_->program, id_or_name, "controller");
   if (!is_input(model_->program, slot)) {
     throw ConfigError(fmt::format("controller '{}': not an input of the model", id_or_name));
   }
