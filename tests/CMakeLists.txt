@@ -17,9 +17,6 @@ function(uavdyn_add_test_dir name dir)
   endif()
   add_executable(${name} ${sources})
   uavdyn_no_lto(${name})  # the fat objects' machine code, no LTO link (cmake/uavdyn_lto.cmake)
-  # Compiled for machine code at -O3, GCC 12 warns a false -Wrestrict on `"text" + std::string`
-  # (GCC bug 105329: a memcpy "of 9223372036854775810 bytes"), a common pattern in the tests.
-  target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
   target_link_libraries(${name} PRIVATE uavdyn uavdyn_test_support GTest::gtest GTest::gtest_main uavdyn_warnings ${ARGN})
   target_compile_definitions(${name} PRIVATE UAVDYN_TEST_DATA_DIR="${UAVDYN_TEST_DATA_DIR}"
                                              UAVDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
