@@ -6,9 +6,8 @@
 #
 # uavdyn_lto(TARGET) turns it on for one target: the library and the programs whose speed users get
 # (the CLI, the benchmarks; pybind11_add_module does the same for the Python module itself). The
-# test programs link the fat objects' machine code instead (uavdyn_no_lto): each of their LTO links
-# took 30 to 60 s of CI's release build, for code that only checks results. GCC's linker plugin
-# runs LTO at link time on any object that carries IR, -flto given or not: -fno-lto turns it off.
+# test programs link the fat objects' machine code without it: each of their LTO links took 30 to
+# 60 s of CI's release build, for code that only checks results.
 option(UAVDYN_LTO "Link-time optimization in Release builds" ON)
 set(UAVDYN_LTO_ACTIVE OFF)
 if(UAVDYN_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT UAVDYN_SANITIZE)
@@ -25,11 +24,5 @@ endif()
 function(uavdyn_lto target)
   if(UAVDYN_LTO_ACTIVE)
     set_property(TARGET ${target} PROPERTY INTERPROCEDURAL_OPTIMIZATION ON)
-  endif()
-endfunction()
-
-function(uavdyn_no_lto target)
-  if(UAVDYN_LTO_ACTIVE)
-    target_link_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-lto>)
   endif()
 endfunction()

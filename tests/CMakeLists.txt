@@ -16,7 +16,6 @@ function(uavdyn_add_test_dir name dir)
     return()
   endif()
   add_executable(${name} ${sources})
-  uavdyn_no_lto(${name})  # the fat objects' machine code, no LTO link (cmake/uavdyn_lto.cmake)
   target_link_libraries(${name} PRIVATE uavdyn uavdyn_test_support GTest::gtest GTest::gtest_main uavdyn_warnings ${ARGN})
   target_compile_definitions(${name} PRIVATE UAVDYN_TEST_DATA_DIR="${UAVDYN_TEST_DATA_DIR}"
                                              UAVDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
