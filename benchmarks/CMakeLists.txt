@@ -4,7 +4,6 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cp
 foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  uavdyn_lto(${name})
   target_link_libraries(${name} PRIVATE uavdyn benchmark::benchmark benchmark::benchmark_main uavdyn_warnings)
   target_compile_definitions(${name} PRIVATE UAVDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

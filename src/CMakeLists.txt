@@ -12,7 +12,6 @@ target_include_directories(uavdyn
 target_link_libraries(uavdyn PUBLIC Eigen3::Eigen PRIVATE fmt::fmt yaml-cpp LibXml2::LibXml2 $<BUILD_INTERFACE:uavdyn_warnings>)
 target_compile_features(uavdyn PUBLIC cxx_std_20)
 set_target_properties(uavdyn PROPERTIES POSITION_INDEPENDENT_CODE ON)
-uavdyn_lto(uavdyn)
 target_compile_options(uavdyn PRIVATE ${UAVDYN_FAT_LTO_OBJECTS})  # empty without LTO (cmake/uavdyn_lto.cmake)
 # The library never reads errno: sqrt compiles to the instruction alone, without the branch to the
 # library call that would set errno for a negative argument (the result is the same NaN).

@@ -2,7 +2,6 @@
 find_package(nlohmann_json 3 REQUIRED)
 file(GLOB UAVDYN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(uavdyn_cli ${UAVDYN_CLI_SOURCES})
-uavdyn_lto(uavdyn_cli)
 set_target_properties(uavdyn_cli PROPERTIES OUTPUT_NAME uavdyn RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 # `uavdyn --version`: the one version of the project (project() in the top CMakeLists.txt).
 target_compile_definitions(uavdyn_cli PRIVATE UAVDYN_VERSION="${PROJECT_VERSION}")
