@@ -148,6 +148,8 @@ CsvLog parse_csv_log(const std::string& text, const std::string& name) {
   return log;
 }
 
-CsvLog read_csv_log(const std::string& path) { return parse_csv_log(read_input_file(path), path); }
+CsvLog read_csv_log(const std::string& path) {
+  return parse_csv_log(read_input_file(path, kMaxCsvLogBytes), path);
+}
 
 }  // namespace uavdyn

@@ -13,6 +13,7 @@
 /// is not a number, a blank or comment line among the rows, no status line, anything after it.
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -34,8 +35,14 @@ struct CsvLog {
 /// Throws ConfigError "<name>:<line>: <reason>".
 CsvLog parse_csv_log(const std::string& text, const std::string& name);
 
+/// The largest CSV log read_csv_log reads: 1 GiB. A log is larger than the other inputs
+/// (kMaxInputFileBytes): 100,000 samples of a closed-loop flight's ~75 columns are about 160 MB,
+/// and the replay, the plots and Python read such logs. 1 GiB of text is some 50 million values
+/// (about 400 MB parsed); docs/limits.md.
+inline constexpr std::uintmax_t kMaxCsvLogBytes = std::uintmax_t{1} << 30;
+
 /// Reads the CSV log file `path` through read_input_file (uavdyn/io/input_file.hpp: regular files
-/// only, at most kMaxInputFileBytes) and parses it with parse_csv_log.
+/// only, at most kMaxCsvLogBytes) and parses it with parse_csv_log.
 /// Throws ConfigError "<path>: file not found" (and read_input_file's other reasons) or
 /// "<path>:<line>: <reason>".
 CsvLog read_csv_log(const std::string& path);

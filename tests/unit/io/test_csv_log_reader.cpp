@@ -9,12 +9,14 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "uavdyn/core/error.hpp"
+#include "uavdyn/core/limits.hpp"
 #include "uavdyn/io/csv_log.hpp"
 #include "uavdyn/io/csv_log_reader.hpp"
 
@@ -172,6 +174,18 @@ TEST(CsvLogReader, ReadsOnlyRegularFiles) {
   EXPECT_EQ(error_reading(missing), missing + ": file not found");
   EXPECT_NE(error_reading(dir.path().string()).find("is a directory"), std::string::npos);
   EXPECT_NE(error_reading("/dev/null").find("is a character device, not a regular file"), std::string::npos);
+
+  // A log may be larger than the other inputs (kMaxInputFileBytes, 64 MiB), up to kMaxCsvLogBytes.
+  // Sparse files: their size is what the limit checks, and they take no disk.
+  const std::string over = (dir.path() / "over.csv").string();
+  fs::resize_file((std::ofstream(over), over), kMaxCsvLogBytes + 1);
+  EXPECT_NE(error_reading(over).find("larger than the limit of 1073741824 bytes"), std::string::npos)
+      << error_reading(over);
+  const std::string big = (dir.path() / "big.csv").string();
+  fs::resize_file((std::ofstream(big), big), kMaxInputFileBytes + 1);
+  const std::string big_error = error_reading(big);  // read, then refused by the parser (zero bytes)
+  EXPECT_EQ(big_error.find("larger than the limit"), std::string::npos) << big_error;
+  EXPECT_NE(big_error.find("not a complete uavdyn sim log"), std::string::npos) << big_error;
 }
 
 }  // namespace
