@@ -10,8 +10,8 @@
 // Issue 15's target: the closed loop with sensors at most 25 % over the open loop. Instructions
 // per step (the step core's step plus the controller's update, inclusive; callgrind 3.19, GCC 12
 // -O3 with LTO, x86-64), from
-//   valgrind --tool=callgrind bench_loop --benchmark_filter='BM_MissionStep/variant:N$' \
-//     --benchmark_min_time=0.2
+//   valgrind --tool=callgrind bench_loop --benchmark_filter='BM_MissionStep/variant:N$'
+//     --benchmark_min_time=0.2   (one command)
 //   callgrind_annotate --inclusive=yes --tree=calling --threshold=100
 // divided by the calls of StepCore::step:
 //   variant           before (7a98f8d)   after     over open
