@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "uavdyn/forces/force_component.hpp"
-#include "uavdyn/io/daveml_file.hpp"
+#include "uavdyn/daveml/model.hpp"
 #include "uavdyn/vocabulary/reference_geometry.hpp"
 
 namespace uavdyn {

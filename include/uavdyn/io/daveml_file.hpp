@@ -5,16 +5,9 @@
 
 #include <string>
 
-#include "uavdyn/daveml/document.hpp"
-#include "uavdyn/daveml/program.hpp"
+#include "uavdyn/daveml/model.hpp"
 
 namespace uavdyn {
-
-/// A loaded DAVE-ML model: the file as data (its check data included) and its compiled program.
-struct DavemlModel {
-  daveml::Document document;
-  daveml::Program program;
-};
 
 /// Reads, parses and compiles the DAVE-ML file `path`.
 /// Throws ConfigError: read_input_file's "<path>: <reason>" (missing, a directory, a device, too

@@ -24,7 +24,7 @@
 
 #include "uavdyn/dynamics/initial_condition.hpp"
 #include "uavdyn/dynamics/model.hpp"
-#include "uavdyn/io/daveml_file.hpp"
+#include "uavdyn/daveml/model.hpp"
 #include "uavdyn/sim/controller.hpp"
 
 namespace uavdyn {
