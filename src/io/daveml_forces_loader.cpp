@@ -58,18 +58,15 @@ std::vector<std::pair<std::string, E>> read_map(const MapReader& r, std::string_
   return out;
 }
 
-std::string input_choices() {
+/// Every key of an enum's N values, ", "-separated, for the "must be one of" messages.
+template <class Enum, int N>
+std::string choices() {
   std::string s;
-  for (int i = 0; i < kDavemlInputCount; ++i) {
-    s += (i ? ", " : "") + std::string(to_string(static_cast<DavemlInput>(i)));
-  }
-  return s;
-}
-
-std::string output_choices() {
-  std::string s;
-  for (int i = 0; i < kDavemlOutputCount; ++i) {
-    s += (i ? ", " : "") + std::string(to_string(static_cast<DavemlOutput>(i)));
+  for (int i = 0; i < N; ++i) {
+    if (i > 0) {
+      s += ", ";
+    }
+    s += to_string(static_cast<Enum>(i));
   }
   return s;
 }
@@ -78,8 +75,8 @@ DavemlForcesParams read_daveml(const MapReader& r, std::string name) {
   DavemlForcesParams p;
   p.name = std::move(name);
   p.model = read_model(r);
-  p.inputs = read_map<DavemlInput>(r, "inputs", daveml_input_from_string, input_choices());
-  p.outputs = read_map<DavemlOutput>(r, "outputs", daveml_output_from_string, output_choices());
+  p.inputs = read_map<DavemlInput>(r, "inputs", daveml_input_from_string, choices<DavemlInput, kDavemlInputCount>());
+  p.outputs = read_map<DavemlOutput>(r, "outputs", daveml_output_from_string, choices<DavemlOutput, kDavemlOutputCount>());
   p.p_BoP_B = r.vec3_or("reference_point_m", Vec3::Zero(), "x, y, z in B");
   r.validated([&](const std::string& prefix) { p.validate(prefix); });
   return p;
