@@ -133,6 +133,9 @@ class Reader {
     if (n > static_cast<std::size_t>(end_ - p_)) {
       throw std::runtime_error("mc: a rank's runs arrived truncated");
     }
+    if (n == 0) {
+      return;  // an empty vector's data() may be null, and memcpy's arguments must not be
+    }
     std::memcpy(out, p_, n);
     p_ += n;
   }
