@@ -1,4 +1,4 @@
-// Benchmarks of the DAVE-ML importer on the NESC F-16 package (tests/data/nesc/F16_S119): the time
+// Benchmarks of the DAVE-ML importer on the NESC F-16 package (examples/nesc/vehicles/F16_S119): the time
 // to read, parse and compile the five files (issue 20's target: under 20 ms), the aero file alone,
 // and one evaluation of the compiled aero model (9 inputs, 6 coefficients from 17 gridded tables)
 // over a precomputed array of flight conditions so that the call cannot be hoisted.
@@ -13,7 +13,7 @@
 
 namespace {
 
-const std::string kDir = std::string(UAVDYN_SOURCE_DIR) + "/tests/data/nesc/F16_S119/";
+const std::string kDir = std::string(UAVDYN_SOURCE_DIR) + "/examples/nesc/vehicles/F16_S119/";
 
 void BM_DavemlLoadCompileF16Package(benchmark::State& state) {
   for (auto _ : state) {

@@ -29,7 +29,7 @@ struct Point {
 /// The F-16 of Atmos_11 at its trim (F16_control.dml with SAS and autopilot off).
 Point f16_trim(const Model& model, const Scenario& sc) {
   DavemlControllerParams p;
-  p.model = std::make_shared<const DavemlModel>(load_daveml(kSource + "/tests/data/nesc/F16_S119/F16_control.dml"));
+  p.model = std::make_shared<const DavemlModel>(load_daveml(kSource + "/examples/nesc/vehicles/F16_S119/F16_control.dml"));
   p.set = {{"stabilityAugmentationOn_disc", 0},
            {"autopilotOn_disc", 0},
            {"equivalentAirspeedCommand", 287.8},

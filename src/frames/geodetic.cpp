@@ -37,7 +37,8 @@ Vec3 calc_p_EoP_E(const Geodetic& geo, const Ellipsoid& ell) {
 //   iterate    tan lat = (z + e'^2 b s^3(u)) / (p - e^2 a c^3(u)),   tan u = (b / a) tan lat
 // Each step is written here on an unnormalised (cos, sin) pair, so there are no trigonometric
 // calls inside the loop, no division by p and nothing special at the poles (p = 0 gives
-// c(u) = 0 and lat = +-pi/2 exactly) or at the equator (z = 0 gives lat = 0 exactly).
+// c(u) = 0 and lat = +-pi/2 exactly) or at the equator (z = 0 gives lat = 0 exactly). The pair is
+// scaled, not normalised, inside the loop (no division on the derivative's critical path).
 // The loop runs a fixed kBowringIterations = 2 times; see the constant for the convergence.
 // Height along the normal through P, accurate at every latitude the poles included:
 //   h = p c(lat) + z s(lat) - a sqrt(1 - e^2 s^2(lat)).
@@ -60,23 +61,27 @@ Geodetic calc_geodetic(const Vec3& p_EoP_E, const Ellipsoid& ell, GeodeticTrig& 
 
   const double p = std::sqrt(x * x + y * y);
 
-  // Bowring's start: (c(u), s(u)) proportional to (b p, a z); the centre goes to the pole.
-  double c_u = b * p;
-  double s_u = a * z;
+  // Bowring's start: (c(u), s(u)) proportional to (b p, a z), here divided by a b so that the pair
+  // stays near 1 in every iteration; the centre goes to the pole.
+  const double inv_a = 1.0 / a;
+  const double inv_b = 1.0 / b;
+  double c_u = p * inv_a;
+  double s_u = z * inv_b;
   if (c_u == 0.0 && s_u == 0.0) {
     s_u = 1.0;
   }
   double num = 0.0;  // proportional to s(lat)
   double den = 0.0;  // proportional to c(lat)
   for (int i = 0; i < kBowringIterations; ++i) {
-    const double inv_r_u = 1.0 / std::sqrt(c_u * c_u + s_u * s_u);
-    c_u *= inv_r_u;
-    s_u *= inv_r_u;
-    num = z + ep2 * b * s_u * s_u * s_u;
-    den = p - e2 * a * c_u * c_u * c_u;
-    // Next u: tan u = (b / a) tan lat = (b num) / (a den), normalised at the top of the loop.
-    c_u = a * den;
-    s_u = b * num;
+    // With r = |(c_u, s_u)|: num = z + e'^2 b (s_u / r)^3 and den = p - e^2 a (c_u / r)^3, both
+    // times r^3 here (the next u and lat need only their ratio), so that the loop has no division.
+    const double r2 = c_u * c_u + s_u * s_u;
+    const double r3 = r2 * std::sqrt(r2);
+    num = z * r3 + ep2 * b * s_u * s_u * s_u;
+    den = p * r3 - e2 * a * c_u * c_u * c_u;
+    // Next u: tan u = (b / a) tan lat = (b num) / (a den), divided by a b as at the start.
+    c_u = den * inv_b;
+    s_u = num * inv_a;
   }
 
   // Divisions, not a reciprocal, so that s(lat) = +-1 exactly at the poles and c(lat) = 1 exactly

@@ -59,7 +59,7 @@ const std::map<std::string, VariableRule> kRules = {
 
 Scenario load(const char* file) { return load_scenario(std::string(UAVDYN_SOURCE_DIR) + "/examples/nesc/" + file); }
 
-const std::string kF16 = std::string(UAVDYN_TEST_DATA_DIR) + "/nesc/F16_S119/";
+const std::string kF16 = std::string(UAVDYN_SOURCE_DIR) + "/examples/nesc/vehicles/F16_S119/";
 
 /// How a case flies the F-16's control law: the file, its settings and its command steps.
 struct LawSetup {

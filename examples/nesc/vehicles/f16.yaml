@@ -2,7 +2,7 @@
 # (ANSI/AIAA S-119) package: the Stevens & Lewis F-16 ("Aircraft Control and Simulation", 2nd ed.,
 # 2003) as F16_aero.dml (body-axis coefficients CX, CY, CZ, Cl, Cm, Cn), F16_prop.dml (thrust along
 # x_B from the power lever, height and Mach) and F16_inertia.dml (mass, inertia, CG), unmodified
-# copies in tests/data/nesc/F16_S119/ (see its README). Its control laws, F16_control.dml and
+# copies in F16_S119/ beside this file (see its README). Its control laws, F16_control.dml and
 # F16_gnc.dml, are the scenarios' controller (loop/daveml_controller.hpp), not part of the airframe.
 #   mass 637.1595 slug (20,500 lbf); Ixx, Iyy, Izz = 9496, 55814, 63100 slug ft^2; Ixz = 982 slug ft^2
 #   S = 300 ft^2, b = 30 ft, c = 11.32 ft
@@ -21,14 +21,14 @@
 name: NESC F-16
 source: NASA/TM-2015-218675, F16_aero.dml, F16_prop.dml, F16_inertia.dml (Stevens & Lewis F-16)
 mass_daveml:
-  file: ../../../tests/data/nesc/F16_S119/F16_inertia.dml
+  file: F16_S119/F16_inertia.dml
   set: {CG_PCT_MAC: 25}   # CG at 25 % MAC, 1.132 ft ahead of the moment reference centre (35 %)
 reference: {area_m2: 27.870912, span_m: 9.144, chord_m: 3.450336}  # 300 ft^2, 30 ft, 11.32 ft
 aerodynamics:
   model: daveml
-  file: ../../../tests/data/nesc/F16_S119/F16_aero.dml
+  file: F16_S119/F16_aero.dml
 propulsion:
-  - {name: engine, model: daveml, file: ../../../tests/data/nesc/F16_S119/F16_prop.dml}
+  - {name: engine, model: daveml, file: F16_S119/F16_prop.dml}
 controls:
   mixer: conventional
   elevator: {min_deg: -25, max_deg: 25}

@@ -1,4 +1,4 @@
-// The NESC F-16 package (tests/data/nesc/F16_S119, NASA/TM-2015-218675): every file loads and
+// The NESC F-16 package (examples/nesc/vehicles/F16_S119, NASA/TM-2015-218675): every file loads and
 // compiles, and every staticShot of the files that have checkData (F16_aero.dml: 16 shots,
 // F16_prop.dml: 9) gives each checkOutput within the tolerance the file states (absolute, 1e-6 for
 // the aero coefficients; the file's authors generated them with their own tools, so this is an
@@ -19,7 +19,7 @@ namespace uavdyn::daveml {
 namespace {
 
 std::string f16(const std::string& name) {
-  return std::string(UAVDYN_TEST_DATA_DIR) + "/nesc/F16_S119/" + name;
+  return std::string(UAVDYN_SOURCE_DIR) + "/examples/nesc/vehicles/F16_S119/" + name;
 }
 
 int failures(const std::vector<CheckOutcome>& outcomes, bool internal) {

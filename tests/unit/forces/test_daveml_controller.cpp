@@ -24,7 +24,7 @@ constexpr double kKnot = 1852.0 / 3600.0;
 
 std::shared_ptr<const DavemlModel> control_law() {
   return std::make_shared<const DavemlModel>(
-      load_daveml(std::string(UAVDYN_TEST_DATA_DIR) + "/nesc/F16_S119/F16_control.dml"));
+      load_daveml(std::string(UAVDYN_SOURCE_DIR) + "/examples/nesc/vehicles/F16_S119/F16_control.dml"));
 }
 
 DavemlControllerParams open_loop(double sas = 0, double ap = 0) {

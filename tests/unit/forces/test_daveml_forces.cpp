@@ -1,5 +1,5 @@
 // Tests of the DAVE-ML force component (uavdyn/forces/daveml_forces.hpp) on the NESC F-16 package
-// (tests/data/nesc/F16_S119): the files' own checkData shots, fed through the component as a
+// (examples/nesc/vehicles/F16_S119): the files' own checkData shots, fed through the component as a
 // flight condition in SI and compared with qbar S C (aero) and the thrust (prop) that the shots
 // state, converted here with the exact foot, pound-force and degree; the no-allocation rule; the
 // vehicle-file keys and their messages.
@@ -24,7 +24,7 @@ namespace {
 constexpr double kFt = 0.3048;            // m per ft (exact)
 constexpr double kLbf = 4.4482216152605;  // N per lbf
 constexpr double kDeg = M_PI / 180.0;     // rad per deg
-const std::string kDir = std::string(UAVDYN_TEST_DATA_DIR) + "/nesc/F16_S119/";
+const std::string kDir = std::string(UAVDYN_SOURCE_DIR) + "/examples/nesc/vehicles/F16_S119/";
 
 // The F-16's reference geometry: S = 300 ft^2, b = 30 ft, c = 11.32 ft (F16_aero.dml).
 ReferenceGeometry f16_geometry() {
