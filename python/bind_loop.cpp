@@ -42,7 +42,10 @@ Vec3 finite_vec3(const Array& a, const char* type, const char* name) {
   if (a.ndim() != 1 || a.shape(0) != 3) {
     std::string shape;
     for (py::ssize_t i = 0; i < a.ndim(); ++i) {
-      shape += (i > 0 ? ", " : "") + std::to_string(a.shape(i));
+      if (i > 0) {
+        shape += ", ";
+      }
+      shape += std::to_string(a.shape(i));  // (with "a" + std::string, GCC 12 warns falsely at the LTO link)
     }
     throw ConfigError(fmt::format("{}: must have shape (3,), got ({}{})", full, shape, a.ndim() == 1 ? "," : ""));
   }

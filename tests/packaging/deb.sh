@@ -70,6 +70,10 @@ grep -q "^verify data (UAVDYN_DATA_DIR): $r/share/uavdyn/verify/nesc, $r/share/u
   || { cat "$work/verify.txt"; fail "uavdyn verify did not read the package's data"; }
 tail -n 1 "$work/verify.txt"
 echo "cli: the packaged uavdyn verify passes on the packaged data"
+# The F-16 scenarios find their DAVE-ML package beside the installed vehicle (nesc/vehicles/F16_S119).
+"$r/bin/uavdyn" sim "$r/share/uavdyn/verify/nesc/atmos_11_f16_trim_subsonic.yaml" --duration-s 0.1 --no-output -q \
+  || fail "the packaged F-16 scenario does not load its DAVE-ML model"
+echo "cli: the packaged F-16 scenario loads its DAVE-ML model"
 
 # The module, for Debian's python3.
 if [ -n "$pythondir" ]; then

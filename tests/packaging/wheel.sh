@@ -100,6 +100,10 @@ assert d["reference_dir"] == os.path.join(site, "data", "verify", "reference"), 
 assert len(d["checks"]) >= 13, len(d["checks"])
 print(f"cli: uavdyn verify passed {len(d['checks'])} checks on the wheel's data")
 PY
+# The F-16 scenarios find their DAVE-ML package beside the wheel's vehicle (nesc/vehicles/F16_S119).
+"$venv/bin/uavdyn" sim "$site/data/verify/nesc/atmos_11_f16_trim_subsonic.yaml" --duration-s 0.1 --no-output -q \
+  || fail "the wheel's F-16 scenario does not load its DAVE-ML model"
+echo "cli: the wheel's F-16 scenario loads its DAVE-ML model"
 
 # Python tests against the installed package and its console script (the examples and the stub
 # they compare with come from the source tree, UAVDYN_SOURCE_DIR): a subset that touches every
