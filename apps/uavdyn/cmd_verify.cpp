@@ -35,8 +35,9 @@ void print_row(const VerifyCheck& check, const CheckResult& r) {
   } else {
     std::printf(kRowFormat, r.id.c_str(), check.reference.c_str(), number(r.worst).c_str(),
                 number(r.tolerance).c_str(), r.passed() ? "pass" : "FAIL",
-                fmt::format("{} ({} compared{})", r.quantity, r.compared,
-                            r.failed > 0 ? fmt::format(", {} outside", r.failed) : std::string())
+                fmt::format("{} ({} compared{}{})", r.quantity, r.compared,
+                            r.failed > 0 ? fmt::format(", {} outside", r.failed) : std::string(),
+                            r.excused > 0 ? fmt::format(", {} excused", r.excused) : std::string())
                     .c_str());
   }
   std::fflush(stdout);

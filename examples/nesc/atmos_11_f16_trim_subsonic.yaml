@@ -19,9 +19,7 @@
 # off: el = -25 longStk, PWR = 100 throttle) solved for u_dot = w_dot = q_dot = 0 by
 # uavdyn::trim_daveml (loop/daveml_controller.hpp); the pitch below is only its first guess. The
 # Earth's rotation and the transport rate then turn the airplane slowly, as in the tools' runs.
-# Controller: F16_control.dml at every RK4 step (100 Hz), SAS and autopilot off (sasOn = apOn = 0),
-# the commands at the trim (keasCmd 287.8 kt, altCmd 10013 ft, baseChiCmd 45 deg, latOffset 0);
-# tests/reference/test_nesc_f16.cpp sets it up.
+# Controller and trim: the controller section at the end of this file.
 vehicle: vehicles/f16.yaml
 earth:
   model: wgs84
@@ -44,3 +42,20 @@ simulation:
   stop: {at_ground: true, min_h_m: 0}
 output:
   rate_hz: 1
+controller:                            # the F-16's control law in the loop (docs/scenario_format.md, "A DAVE-ML controller")
+  model: daveml
+  file: vehicles/F16_S119/F16_control.dml   # sampled at every RK4 step (100 Hz), held over the step
+  set:                                 # the law's inputs (file units: kt, ft, deg)
+    stabilityAugmentationOn_disc: 0
+    autopilotOn_disc: 0
+    equivalentAirspeedCommand: 287.8088596   # the file's trimmedKEAS; replaced by the trim's (from_trim)
+    altitudeMslCommand: 10013
+    trueBaseCourseCommand: 45
+    lateralDeviationError: 0
+    pilotControl_throttle: 0
+    pilotControl_long: 0
+    pilotControl_lat: 0
+    pilotControl_yaw: 0
+  trim:                                # the law's own trim (loop/daveml_law_trim.hpp)
+    inputs: [trimmedPilotControl_throttle, trimmedPilotControl_long]
+    from_trim: {equivalentAirspeedCommand: equivalentAirspeed}         # hold the trim's equivalent airspeed

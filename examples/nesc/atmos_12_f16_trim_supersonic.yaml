@@ -11,7 +11,7 @@
 #   Reference (README): density 8.9026e-4 slug/ft^3, trimmed pitch -0.737..-0.742 deg.
 # The package has no Mach effect in its aerodynamics, and its thrust tables end at Mach 1 (held
 # beyond: F16_prop.dml's extrapolate="neither"); the tools fly the same package.
-# Trim and controller as in atmos_11_f16_trim_subsonic.yaml (SAS and autopilot off).
+# Controller and trim: the controller section at the end of this file.
 vehicle: vehicles/f16.yaml
 earth:
   model: wgs84
@@ -34,3 +34,20 @@ simulation:
   stop: {at_ground: true, min_h_m: 0}
 output:
   rate_hz: 1
+controller:                            # the F-16's control law in the loop (docs/scenario_format.md, "A DAVE-ML controller")
+  model: daveml
+  file: vehicles/F16_S119/F16_control.dml   # sampled at every RK4 step (100 Hz), held over the step
+  set:                                 # the law's inputs (file units: kt, ft, deg)
+    stabilityAugmentationOn_disc: 0
+    autopilotOn_disc: 0
+    equivalentAirspeedCommand: 287.8088596   # the file's trimmedKEAS; replaced by the trim's (from_trim)
+    altitudeMslCommand: 30013
+    trueBaseCourseCommand: 45
+    lateralDeviationError: 0
+    pilotControl_throttle: 0
+    pilotControl_long: 0
+    pilotControl_lat: 0
+    pilotControl_yaw: 0
+  trim:                                # the law's own trim (loop/daveml_law_trim.hpp)
+    inputs: [trimmedPilotControl_throttle, trimmedPilotControl_long]
+    from_trim: {equivalentAirspeedCommand: equivalentAirspeed}         # hold the trim's equivalent airspeed

@@ -4,10 +4,7 @@
 # Original definition: the trimmed flight of Atmos_11 (atmos_11_f16_trim_subsonic.yaml) flown with
 # F16_control.dml's stability augmentation and autopilot on; at t = 15 s a 15 deg right heading change; duration 30 s
 # (sims 02, 04; sim 05 ran longer).
-# Controller (tests/reference/test_nesc_f16.cpp sets it up): F16_control.dml at every RK4 step
-# (100 Hz), stabilityAugmentationOn_disc = autopilotOn_disc = 1, pilot controls 0; commands at t = 0:
-# equivalentAirspeedCommand 287.8088596 kt (the file's trimmedKEAS), altitudeMslCommand 10013 ft,
-# trueBaseCourseCommand 45 deg, lateralDeviationError 0 ft; at 15 s trueBaseCourseCommand 60 deg.
+# Controller and trim: the controller section at the end of this file.
 # The trim is made with the law as flown (SAS and autopilot on), solving its trim variables
 # trimmedPilotControl_throttle and _long: the law's LQR acts on deviations from the file's constant
 # trimmedTheta = trimmedAlpha = 2.6538 deg and trimmedKEAS, which the trim variables then absorb, so
@@ -35,3 +32,23 @@ simulation:
   stop: {at_ground: true, min_h_m: 0}
 output:
   rate_hz: 1
+controller:                            # the F-16's control law in the loop (docs/scenario_format.md, "A DAVE-ML controller")
+  model: daveml
+  file: vehicles/F16_S119/F16_control.dml   # sampled at every RK4 step (100 Hz), held over the step
+  set:                                 # the law's inputs (file units: kt, ft, deg)
+    stabilityAugmentationOn_disc: 1
+    autopilotOn_disc: 1
+    equivalentAirspeedCommand: 287.8088596   # the file's trimmedKEAS; replaced by the trim's (from_trim)
+    altitudeMslCommand: 10013
+    trueBaseCourseCommand: 45
+    lateralDeviationError: 0
+    pilotControl_throttle: 0
+    pilotControl_long: 0
+    pilotControl_lat: 0
+    pilotControl_yaw: 0
+  commands:
+    - {t_s: 15, input: trueBaseCourseCommand, value: 60}
+  trim:                                # the law's own trim (loop/daveml_law_trim.hpp)
+    inputs: [trimmedPilotControl_throttle, trimmedPilotControl_long]
+    first_set: {stabilityAugmentationOn_disc: 0, autopilotOn_disc: 0}   # the documentation's trim first
+    from_trim: {equivalentAirspeedCommand: equivalentAirspeed}         # hold the trim's equivalent airspeed

@@ -7,11 +7,7 @@
 #   Earth: WGS-84, rotating; gravity: J2; atmosphere: US 1976; wind: none
 #   initial: lat 0 deg, lon -179.95 deg, altitude 10000 ft, heading 0 deg, velocity (563.64, 0, 0) ft/s NED
 #   duration 180 s
-# Controller (tests/reference/test_nesc_f16.cpp sets it up): F16_gnc.dml at every RK4 step (100 Hz),
-# stabilityAugmentationOn_disc = autopilotOn_disc = 1, selectCircumnavigator_disc = 0, pilot
-# controls 0, equivalentAirspeedCommand 287.8088596 kt, altitudeMslCommand 10000 ft; its navigator
-# computes the course and the lateral error of the 3 nmi circle from geLatitude and geLongitude.
-# Trimmed with the law as flown, as in the case-13 files.
+# Controller and trim: the controller section at the end of this file.
 vehicle: vehicles/f16.yaml
 earth:
   model: wgs84
@@ -34,3 +30,20 @@ simulation:
   stop: {at_ground: true, min_h_m: 0}
 output:
   rate_hz: 1
+controller:                            # the F-16's control law in the loop (docs/scenario_format.md, "A DAVE-ML controller")
+  model: daveml
+  file: vehicles/F16_S119/F16_gnc.dml   # sampled at every RK4 step (100 Hz), held over the step
+  set:                                 # the law's inputs (file units: kt, ft, deg)
+    stabilityAugmentationOn_disc: 1
+    autopilotOn_disc: 1
+    selectCircumnavigator_disc: 0          # the circle at the equator and the date line
+    equivalentAirspeedCommand: 287.8088596   # the file's trimmedKEAS; replaced by the trim's (from_trim)
+    altitudeMslCommand: 10000
+    pilotControl_throttle: 0
+    pilotControl_long: 0
+    pilotControl_lat: 0
+    pilotControl_yaw: 0
+  trim:                                # the law's own trim (loop/daveml_law_trim.hpp)
+    inputs: [trimmedPilotControl_throttle, trimmedPilotControl_long]
+    first_set: {stabilityAugmentationOn_disc: 0, autopilotOn_disc: 0}   # the documentation's trim first
+    from_trim: {equivalentAirspeedCommand: equivalentAirspeed}         # hold the trim's equivalent airspeed

@@ -9,6 +9,7 @@
 #include "uavdyn/autopilot/linear_check.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/env/turbulence_noise.hpp"
+#include "uavdyn/loop/daveml_law_trim.hpp"
 #include "uavdyn/loop/flight_loop.hpp"
 #include "uavdyn/sim/control_timeline.hpp"
 
@@ -48,6 +49,9 @@ ScenarioFlight::ScenarioFlight(const Scenario& scenario, std::vector<std::unique
   with_forces.component_forces = true;
   model_columns_[0] = uavdyn::log_column_names(*model_, LogOptions{}).size();
   model_columns_[1] = uavdyn::log_column_names(*model_, with_forces).size();
+  if (scenario_.controller) {
+    start_law();
+  }
   const std::optional<AutopilotConfig>& ap = scenario_.loop.autopilot;
   if (!ap) {
     return;
@@ -88,10 +92,30 @@ ScenarioFlight::ScenarioFlight(const Scenario& scenario, std::vector<std::unique
   }
 }
 
+void ScenarioFlight::start_law() {
+  const ScenarioController& c = *scenario_.controller;
+  if (!c.trim) {
+    law_ = c.law;
+    law_->initial_controls = start_.trim ? start_.trim->controls : start_.controls.base;
+    return;
+  }
+  DavemlLawTrim t = trim_daveml_law(*model_, c.law, *c.trim, scenario_.initial);
+  if (!t.result.converged) {
+    throw ConfigError(scenario_location(scenario_, "controller.trim") +
+                      "controller.trim: the law's trim did not converge: " + t.result.message);
+  }
+  start_.state = t.result.state;
+  law_ = std::move(t.params);
+  law_trim_ = std::move(t.result);
+}
+
 std::uint64_t ScenarioFlight::sensor_seed(std::uint64_t seed) { return calc_run_seed(seed, kSensorStream); }
 
 std::unique_ptr<Controller> ScenarioFlight::make_controller(const std::uint64_t* seed,
                                                             std::unique_ptr<Navigation> navigation) const {
+  if (law_) {
+    return std::make_unique<DavemlController>(*law_);
+  }
   const FlightLoopConfig& loop = scenario_.loop;
   if (!loop.autopilot && !loop.sensors) {
     return std::make_unique<ScheduleController>(ControlTimeline(start_.controls));

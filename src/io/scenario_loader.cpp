@@ -1,6 +1,7 @@
 // Scenarios: the top level and the default NED origin, for files and texts alike (the vehicle
 // entry is read by vehicle_loader.cpp).
 
+#include "io/internal/controller_section.hpp"
 #include "io/internal/loop_section.hpp"
 #include "io/internal/sections.hpp"
 #include "io/internal/turbulence_section.hpp"
@@ -14,7 +15,7 @@ Scenario read_scenario(const Value& root, const std::string& name, const Vehicle
   // nominal scenario).
   const MapReader r(root, {"vehicle", "earth", "gravity", "atmosphere", "wind", "turbulence", "gust", "initial",
                            "controls", "simulation", "output", "autopilot", "mission", "sensors", "monte_carlo",
-                           "sitl"});
+                           "sitl", "controller"});
   Scenario s;
   s.file = name;
   s.vehicle = vehicle != nullptr ? *vehicle : read_scenario_vehicle(r.require("vehicle"), name);
@@ -69,6 +70,7 @@ Scenario read_scenario(const Value& root, const std::string& name, const Vehicle
   if (const auto sitl = r.find("sitl")) {
     s.sitl = read_sitl(*sitl);
   }
+  read_controller(r, s);
   return s;
 }
 

@@ -52,6 +52,21 @@ std::string_view standard_name(DavemlFeedback f) {
                                                                        : kFeedNames[static_cast<int>(f) - 1];
 }
 
+void check_settable_input(const daveml::Program& program, const std::string& var, double value,
+                          const std::string& where) {
+  const int slot = daveml::find_variable(program, var, where);
+  if (!is_input(program, slot)) {
+    throw ConfigError(fmt::format("{} '{}': the model computes this variable; only an input can be set", where, var));
+  }
+  if (feedback_of(program.variable(slot)) != DavemlFeedback::none) {
+    throw ConfigError(fmt::format("{} '{}': fed back from the flight condition ({}), not settable", where, var,
+                                  program.variable(slot).name));
+  }
+  if (!std::isfinite(value)) {
+    throw ConfigError(fmt::format("{} '{}' = {}: must be finite", where, var, value));
+  }
+}
+
 void DavemlControllerParams::validate(const std::string& prefix) const {
   if (!model) {
     throw ConfigError(fmt::format("{}.file: a DAVE-ML model is required", prefix));
@@ -69,26 +84,13 @@ void DavemlControllerParams::validate(const std::string& prefix) const {
     }
   }
   const daveml::Program& program = model->program;
-  const auto check = [&](const std::string& var, double value, const std::string& where) {
-    const int slot = daveml::find_variable(program, var, where);
-    if (!is_input(program, slot)) {
-      throw ConfigError(fmt::format("{} '{}': the model computes this variable; only an input can be set", where, var));
-    }
-    if (feedback_of(program.variable(slot)) != DavemlFeedback::none) {
-      throw ConfigError(fmt::format("{} '{}': fed back from the flight condition ({}), not settable", where, var,
-                                    program.variable(slot).name));
-    }
-    if (!std::isfinite(value)) {
-      throw ConfigError(fmt::format("{} '{}' = {}: must be finite", where, var, value));
-    }
-  };
   for (const auto& [var, value] : set) {
-    check(var, value, prefix + ".set");
+    check_settable_input(program, var, value, prefix + ".set");
   }
   for (std::size_t i = 0; i < commands.size(); ++i) {
     const DavemlCommandStep& c = commands[i];
     const std::string where = fmt::format("{}.commands[{}]", prefix, i);
-    check(c.variable, c.value, where);
+    check_settable_input(program, c.variable, c.value, where);
     if (!(std::isfinite(c.t_s) && c.t_s >= 0)) {
       throw ConfigError(fmt::format("{}.t_s = {}: must be finite and >= 0", where, c.t_s));
     }
@@ -119,7 +121,13 @@ DavemlController::DavemlController(const DavemlControllerParams& params)
   }
   for (const DavemlCommandStep& c : params.commands) {
     const int slot = program.index(c.variable);
-    steps_.push_back({c.t_s, slot, c.value});
+    const double at_start = data_.values[static_cast<std::size_t>(slot)];  // set, or its default
+    if (c.change && !std::isfinite(at_start)) {
+      throw ConfigError(fmt::format("controller.commands: a change of '{}' needs its value at t = 0: the input has "
+                                    "no default; give it under controller.set",
+                                    c.variable));
+    }
+    steps_.push_back({c.t_s, slot, c.change ? at_start + c.value : c.value});
     given[static_cast<std::size_t>(slot)] = 1;
   }
   std::stable_sort(steps_.begin(), steps_.end(), [](const Step& a, const Step& b) { return a.t < b.t; });

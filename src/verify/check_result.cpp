@@ -13,6 +13,7 @@ Record to_record(const CheckResult& r) {
       .add("tolerance", finite_or_null(r.tolerance))
       .add("compared", static_cast<std::int64_t>(r.compared))
       .add("failed", static_cast<std::int64_t>(r.failed))
+      .add("excused", static_cast<std::int64_t>(r.excused))
       .add("passed", r.passed());
   rec.add("error", r.error.empty() ? RecordValue(RecordNull{}) : RecordValue(r.error));
   return rec;

@@ -17,17 +17,20 @@ run_cmd "$TMP/all.txt" "$TMP/err.txt" "$UAVDYN" verify
 expect_rc 0 "all checks"
 contains "$TMP/all.txt" "verify data (source tree): $SRC/examples/nesc, $SRC/tests/data" "data origin"
 grep -qE '^check +reference +worst +tolerance +result +worst quantity$' "$TMP/all.txt" || { cat "$TMP/all.txt" >&2; fail "header"; }
-for id in nesc.Atmos_01 nesc.Atmos_05 nesc.Atmos_10 atmosphere.us1976_pdas geodesy.wgs84_geographiclib \
+for id in nesc.Atmos_01 nesc.Atmos_05 nesc.Atmos_10 nesc.Atmos_11 nesc.Atmos_13p4 nesc.Atmos_16 atmosphere.us1976_pdas geodesy.wgs84_geographiclib \
   beard_mclain.mavsim_chap4; do
   grep -qE "^$id +.* pass +" "$TMP/all.txt" || { cat "$TMP/all.txt" >&2; fail "a passing row for $id"; }
 done
-[[ $(grep -cE ' pass +' "$TMP/all.txt") -eq 13 ]] || { cat "$TMP/all.txt" >&2; fail "13 passing rows"; }
-grep -qE '^13 of 13 checks passed \([0-9.]+ s\)$' "$TMP/all.txt" || { cat "$TMP/all.txt" >&2; fail "summary"; }
+[[ $(grep -cE ' pass +' "$TMP/all.txt") -eq 21 ]] || { cat "$TMP/all.txt" >&2; fail "21 passing rows"; }
+# The F-16's closed-loop cases report their known differences (excused, with a reason in the table).
+grep -qE '^nesc.Atmos_13p1 +.* pass +.*, [0-9]+ excused\)$' "$TMP/all.txt" || { cat "$TMP/all.txt" >&2; fail "excused count"; }
+grep -qE '^nesc.Atmos_11 +.*excused' "$TMP/all.txt" && { cat "$TMP/all.txt" >&2; fail "case 11 excuses nothing"; }
+grep -qE '^21 of 21 checks passed \([0-9.]+ s\)$' "$TMP/all.txt" || { cat "$TMP/all.txt" >&2; fail "summary"; }
 
 # --list: the checks without running them.
 run_cmd "$TMP/list.txt" "$TMP/err.txt" "$UAVDYN" verify --list
 expect_rc 0 "list"
-[[ $(wc -l <"$TMP/list.txt") -eq 13 ]] || { cat "$TMP/list.txt" >&2; fail "13 checks listed"; }
+[[ $(wc -l <"$TMP/list.txt") -eq 21 ]] || { cat "$TMP/list.txt" >&2; fail "21 checks listed"; }
 contains "$TMP/list.txt" "NESC Atmos_09: eastward cannonball" "list title"
 
 # A filter: a group, a short name (any case) and an id, in the order of the list, each once.
@@ -35,7 +38,7 @@ run_cmd "$TMP/f.json" "$TMP/err.txt" "$UAVDYN" verify --json geodesy atmos_02 ne
 expect_rc 0 "filter"
 json_check "$TMP/f.json" "[c['id'] for c in j['checks']] == ['nesc.Atmos_02', 'atmosphere.us1976_pdas', 'geodesy.wgs84_geographiclib']" "filtered ids"
 json_check "$TMP/f.json" "j['passed'] is True and j['failed'] == [] and j['data_origin'] == 'source tree'" "json summary"
-json_check "$TMP/f.json" "all(set(c) == {'id','reference','quantity','worst','tolerance','compared','failed','passed','error'} for c in j['checks'])" "json fields"
+json_check "$TMP/f.json" "all(set(c) == {'id','reference','quantity','worst','tolerance','compared','failed','excused','passed','error'} for c in j['checks'])" "json fields"
 json_check "$TMP/f.json" "all(c['passed'] and c['error'] is None and 0 <= c['worst'] <= c['tolerance'] and c['compared'] > 100 for c in j['checks'])" "json values"
 
 # An unknown name: a usage error with the closest name and the list.

@@ -1,4 +1,4 @@
-// NASA NESC atmospheric check-cases 1 to 10 (NASA/TM-2015-218675), through the library's
+// NASA NESC atmospheric check-cases 1 to 16 (NASA/TM-2015-218675), through the library's
 // comparison (uavdyn/verify/nesc.hpp, the one `uavdyn verify` runs): each scenario of
 // examples/nesc/ is flown and compared, every 5 s, with the published trajectories of the six
 // simulation tools through the digest tests/data/nesc/Atmos_NN_samples.csv (a copy of
@@ -35,6 +35,13 @@ TEST_P(NescCheckCase, InsideTheEnvelopeOfTheNasaTools) {
                   << ", tools' envelope of differences [" << m.lo << ", " << m.hi << "], outside by " << m.excess
                   << " > tolerance " << m.tolerance;
   }
+  // Excused samples (known differences of the F-16's closed loop, uavdyn/verify/nesc.hpp) are
+  // reported with their reason, not failed.
+  for (const NescMiss& m : r.excused) {
+    std::cout << c.id << " EXCUSED t = " << m.time << " s " << m.variable << ": outside by " << m.excess
+              << " > tolerance " << m.tolerance << " (" << m.reason.substr(0, m.reason.find(':')) << ")\n";
+  }
+  EXPECT_EQ(r.check.excused, r.excused.size());
   EXPECT_GT(r.check.compared, 50u);
   EXPECT_EQ(r.check.failed, r.misses.size());
   EXPECT_TRUE(r.check.passed());
@@ -88,7 +95,7 @@ TEST(NescComparison, CaseTableNamesItsFiles) {
     EXPECT_NO_THROW(read_nesc_samples(kSourceData.reference(c.samples))) << c.id;
     EXPECT_NO_THROW(load_scenario(kSourceData.nesc(c.scenario))) << c.id;
   }
-  EXPECT_EQ(ids.size(), 10u);
+  EXPECT_EQ(ids.size(), 18u);  // Atmos_01 to _10, 11, 12, 13p1 to 13p4, 15, 16
 }
 
 }  // namespace

@@ -34,6 +34,7 @@
 #include "uavdyn/env/wind.hpp"
 // The parameters of the registered component kinds, for ComponentConfig::params<P>().
 #include "uavdyn/io/component_config.hpp"
+#include "uavdyn/loop/daveml_law_trim.hpp"
 #include "uavdyn/loop/flight_loop_params.hpp"
 #include "uavdyn/sim/control_timeline.hpp"
 #include "uavdyn/sim/sim_settings.hpp"
@@ -70,6 +71,14 @@ struct VehicleConfig {
   std::string file;
 };
 
+/// A control law from a DAVE-ML file flown in the loop (key `controller`; docs/scenario_format.md,
+/// "A DAVE-ML controller"): the law's params (model, set values, command steps, cross-track
+/// feed) and, optionally, the trim of its own trim inputs that starts the flight.
+struct ScenarioController {
+  DavemlControllerParams law;
+  std::optional<DavemlLawTrimSpec> trim;  ///< key `controller.trim`
+};
+
 /// A scenario: the vehicle, its environment, its initial condition and the run settings. Every
 /// member has been validated by load_scenario.
 struct Scenario {
@@ -93,6 +102,9 @@ struct Scenario {
   ControlTimelineParams controls;  ///< key `controls` (optional: all commands 0)
   /// Keys `autopilot`, `mission` and `sensors` (optional: open loop, no sensors).
   FlightLoopConfig loop;
+  /// Key `controller` (optional): a DAVE-ML control law instead of the control timeline; not with
+  /// the loop's sections, `controls` or `sitl`.
+  std::optional<ScenarioController> controller;
   /// Key `output.file`, exactly as written in the file (not resolved against any folder); empty
   /// when not given.
   std::string output_file;

@@ -58,12 +58,19 @@ inline constexpr int kDavemlFeedbackCount = 16;
 /// The S-119 standard name that a feedback is matched to ("" for none).
 std::string_view standard_name(DavemlFeedback f);
 
-/// One step of a command: from time t_s on, the input `variable` holds `value` (file units).
+/// One step of a command: from time t_s on, the input `variable` holds `value` (file units), or,
+/// with `change`, its value at t = 0 (its set value or default) plus `value`.
 struct DavemlCommandStep {
   double t_s = 0.0;
   std::string variable;
   double value = 0.0;
+  bool change = false;
 };
+
+/// Throws ConfigError "<where> '<var>': <rule>" unless `var` (varID or name) is an input of
+/// `program` that no feedback feeds and `value` is finite: the rule of every set or commanded value.
+void check_settable_input(const daveml::Program& program, const std::string& var, double value,
+                          const std::string& where);
 
 /// Parameters of a DAVE-ML controller.
 struct DavemlControllerParams {

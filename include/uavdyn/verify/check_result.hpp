@@ -23,6 +23,9 @@ struct CheckResult {
   double tolerance = 0.0;  ///< its tolerance (same unit)
   std::size_t compared = 0;  ///< how many values were compared
   std::size_t failed = 0;    ///< how many of them were outside their tolerance
+  /// How many more were outside their tolerance but excused: known differences, each with its
+  /// reason in the check's own report (uavdyn/verify/nesc.hpp); they do not fail the check.
+  std::size_t excused = 0;
   /// "" when the check ran; otherwise why it could not (a missing or corrupt file: the file, the
   /// line and the rule). A check that could not run has not passed.
   std::string error;
@@ -31,8 +34,8 @@ struct CheckResult {
   bool passed() const { return error.empty() && compared > 0 && failed == 0; }
 };
 
-/// `result` as a record: id, reference, quantity, worst, tolerance, compared, failed, passed and
-/// error (null when the check ran).
+/// `result` as a record: id, reference, quantity, worst, tolerance, compared, failed, excused,
+/// passed and error (null when the check ran).
 Record to_record(const CheckResult& result);
 
 /// The records of `results`, in order, under "checks", with "passed" (all of them passed) and
