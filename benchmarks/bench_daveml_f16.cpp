@@ -8,10 +8,9 @@
 #include <string>
 
 #include "uavdyn/assembly/build_model.hpp"
-#include "uavdyn/io/daveml_file.hpp"
+#include "uavdyn/assembly/scenario_flight.hpp"
 #include "uavdyn/io/scenario.hpp"
 #include "uavdyn/io/scenario_start.hpp"
-#include "uavdyn/loop/daveml_controller.hpp"
 #include "uavdyn/sim/control_timeline.hpp"
 #include "uavdyn/sim/integrators.hpp"
 
@@ -26,24 +25,13 @@ struct Point {
   Controls u;
 };
 
-/// The F-16 of Atmos_11 at its trim (F16_control.dml with SAS and autopilot off).
-Point f16_trim(const Model& model, const Scenario& sc) {
-  DavemlControllerParams p;
-  p.model = std::make_shared<const DavemlModel>(load_daveml(kSource + "/examples/nesc/vehicles/F16_S119/F16_control.dml"));
-  p.set = {{"stabilityAugmentationOn_disc", 0},
-           {"autopilotOn_disc", 0},
-           {"equivalentAirspeedCommand", 287.8},
-           {"altitudeMslCommand", 10013},
-           {"lateralDeviationError", 0},
-           {"trueBaseCourseCommand", 45},
-           {"pilotControl_throttle", 0},
-           {"pilotControl_long", 0},
-           {"pilotControl_lat", 0},
-           {"pilotControl_yaw", 0}};
-  DavemlController law(p);
-  const DavemlTrimResult t = trim_daveml(model, law, sc.initial, law.find_input("trimmedPilotControl_throttle"),
-                                         law.find_input("trimmedPilotControl_long"));
-  return {t.state, t.controls};
+/// The F-16 of Atmos_11 at its trim: the scenario's controller (F16_control.dml, SAS and autopilot
+/// off) trims its own trim inputs (loop/daveml_law_trim.hpp), as `uavdyn sim` flies it.
+Point f16_trim(const ScenarioFlight& flight) { return {flight.start().state, flight.law_trim()->controls}; }
+
+const ScenarioFlight& f16() {
+  static const ScenarioFlight flight(load_scenario(kSource + "/examples/nesc/atmos_11_f16_trim_subsonic.yaml"));
+  return flight;
 }
 
 Scenario aerosonde() {
@@ -93,11 +81,7 @@ void rk4(benchmark::State& state, const Model& model, const Point& p) {
   }
 }
 
-void BM_F16Derivative(benchmark::State& state) {
-  const Scenario sc = load_scenario(kSource + "/examples/nesc/atmos_11_f16_trim_subsonic.yaml");
-  const Model model = build_model(sc);
-  derivative(state, model, f16_trim(model, sc));
-}
+void BM_F16Derivative(benchmark::State& state) { derivative(state, f16().model(), f16_trim(f16())); }
 BENCHMARK(BM_F16Derivative);
 
 void BM_AerosondeDerivative(benchmark::State& state) {
@@ -107,11 +91,7 @@ void BM_AerosondeDerivative(benchmark::State& state) {
 }
 BENCHMARK(BM_AerosondeDerivative);
 
-void BM_F16Rk4Step(benchmark::State& state) {
-  const Scenario sc = load_scenario(kSource + "/examples/nesc/atmos_11_f16_trim_subsonic.yaml");
-  const Model model = build_model(sc);
-  rk4(state, model, f16_trim(model, sc));
-}
+void BM_F16Rk4Step(benchmark::State& state) { rk4(state, f16().model(), f16_trim(f16())); }
 BENCHMARK(BM_F16Rk4Step);
 
 void BM_AerosondeRk4Step(benchmark::State& state) {

@@ -69,9 +69,9 @@ py::dict simulate_scenario(const Scenario& scenario, const py::object& controls)
   // Python may have changed scenario.simulation since it was loaded: its own rules first, so that a
   // NaN step is "must be finite" rather than a failed stability check of make_scenario_start.
   scenario.simulation.validate();
-  if (!controls.is_none() && (scenario.loop.autopilot || scenario.loop.sensors)) {
-    throw ConfigError(scenario.file + ": controls: the scenario has an autopilot or sensors, which make the "
-                                      "controls of every step; give controls=None to fly them");
+  if (!controls.is_none() && (scenario.loop.autopilot || scenario.loop.sensors || scenario.controller)) {
+    throw ConfigError(scenario.file + ": controls: the scenario has an autopilot, sensors or a controller, which "
+                                      "make the controls of every step; give controls=None to fly them");
   }
   const ScenarioFlight flight(scenario);
   const Model& model = flight.model();

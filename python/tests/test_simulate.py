@@ -13,7 +13,8 @@ import uavdyn
 from conftest import NESC, run_cli
 
 CASES = ["atmos_01_dropped_sphere.yaml", "atmos_03_tumbling_brick_damping.yaml",
-         "atmos_08_dropped_sphere_wind_shear.yaml", "atmos_10_northward_cannonball.yaml"]
+         "atmos_08_dropped_sphere_wind_shear.yaml", "atmos_10_northward_cannonball.yaml",
+         "atmos_13p1_f16_altitude_change.yaml"]  # the F-16 with its DAVE-ML law (key controller)
 
 
 @pytest.mark.parametrize("case", CASES)
@@ -77,6 +78,12 @@ def test_constant_controls_and_a_control_function():
         uavdyn.simulate(d, controls=lambda t: 1 / 0)
     with pytest.raises(TypeError, match="controls must be None"):
         uavdyn.simulate(d, controls=3)
+
+
+def test_a_scenario_with_a_controller_refuses_other_controls():
+    f16 = uavdyn.load_scenario(NESC / "atmos_13p1_f16_altitude_change.yaml")
+    with pytest.raises(uavdyn.ConfigError, match="an autopilot, sensors or a controller"):
+        uavdyn.simulate(f16, controls=uavdyn.Controls(throttle=0.5))
 
 
 def test_a_numerical_stop_is_a_result_not_an_exception():

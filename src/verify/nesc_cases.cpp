@@ -93,8 +93,14 @@ const std::map<std::string, NescVariableRule>& f16_rules() {
 // compared and reported with its worst excess (`uavdyn verify --json`, NescComparison::excused).
 const std::vector<NescExcuse>& lateral_at_start() {
   static const std::string kWhy =
-      "lateral trim: the trim is longitudinal, as the tools'; their lateral trims differ (roll -0.17 to 0 deg), "
-      "and the side force and roll moment at t = 0 are 0.34 lbf and 27 ft lbf outside their envelope";
+      "lateral start: the trim is longitudinal, as the tools', and their lateral states at t = 0 differ among "
+      "themselves (roll -0.17 to 0 deg in cases 13, -0.08 to 0 in case 15, where at the pole their yaw rates are 0, "
+      "-0.004 and -1.764 deg/s: zero "
+      "relative to inertial space, to the Earth and to the local NED, whose transport rate 3 nmi from the pole is "
+      "1.76 deg/s). uavdyn starts at zero relative to the NED (its rates equal sim 05's to 1e-6 deg/s), and its "
+      "law's first sample answers that rate with the surfaces: side force, roll and yaw moments at t = 0 outside "
+      "the envelope (case 15: 216 lbf, 404 and 3,580 ft lbf; cases 13: 0.34 lbf and 27 ft lbf), inside from the "
+      "next sample on";
   static const std::vector<NescExcuse> e = {{"aero_bodyForce_lbf_Y", 0, 0, kWhy},
                                             {"aero_bodyMoment_ftlbf_L", 0, 0, kWhy},
                                             {"aero_bodyMoment_ftlbf_N", 0, 0, kWhy}};
@@ -119,8 +125,7 @@ const std::vector<NescExcuse>& lateral_path() {
   static const std::string kWhy =
       "lateral path, unexplained: small differences of the lateral path (yaw 0.005-0.02 deg, position 1e-6 deg, "
       "climb rate 9 ft/min) that the step's effect does not cover; in 13p4 uavdyn measures the lateral deviation "
-      "from a line in the tangent plane of the start, and the tools' definition is not known; in case 15 the "
-      "side force is up to 215 lbf beyond the tools' steady 82-105 lbf in the circle";
+      "from a line in the tangent plane of the start, and the tools' definition is not known";
   static const std::vector<NescExcuse> e = [&] {
     std::vector<NescExcuse> out;
     for (const char* v : {"eulerAngle_deg_Yaw", "eulerAngle_deg_Roll", "bodyAngularRateWrtEi_deg_s_Roll",

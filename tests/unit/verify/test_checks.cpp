@@ -92,7 +92,7 @@ TEST(CheckResult, Records) {
     names.push_back(f.first);
   }
   EXPECT_EQ(names, (std::vector<std::string>{"id", "reference", "quantity", "worst", "tolerance", "compared", "failed",
-                                             "passed", "error"}));
+                                             "excused", "passed", "error"}));
   EXPECT_EQ(one.at("passed").get<bool>(), true);
   EXPECT_TRUE(one.at("error").holds<RecordNull>());
   const Record all = to_record(std::vector<CheckResult>{a, b});
