@@ -188,8 +188,8 @@ def test_simulate_of_a_closed_loop_scenario_has_the_loops_columns(mission):
             "h_c_m", "airspeed_c_mps", "altitude_zone"} <= cols
     assert {"accel_x_mps2", "gyro_x_dps", "baro_height_m", "ias_mps", "gps_n_m", "gps_course_deg"} <= cols
     assert np.all(res["h_c_m"] == 100.0) and np.all(res["leg"] == 0.0)
-    with pytest.raises(uavdyn.ConfigError, match=r"waypoint_mission.yaml: controls: the scenario has an autopilot "
-                                                 r"or sensors.*give controls=None"):
+    with pytest.raises(uavdyn.ConfigError, match=r"waypoint_mission.yaml: controls: the scenario has an autopilot, "
+                                                 r"sensors or a controller.*give controls=None"):
         uavdyn.simulate(sc, controls=uavdyn.Controls(throttle=0.5))
     with pytest.raises(uavdyn.ConfigError, match=r"controls: the scenario has an autopilot"):
         uavdyn.simulate(sc, controls=lambda t_s: uavdyn.Controls())

@@ -3,40 +3,27 @@
 
 #include <cmath>
 #include <cstddef>
-#include <filesystem>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "io/internal/controller_section.hpp"
+#include "io/internal/daveml_file_key.hpp"
 #include "uavdyn/daveml/variable_lookup.hpp"
-#include "uavdyn/io/daveml_file.hpp"
 
 namespace uavdyn::io_detail {
 
 namespace {
 
-namespace fs = std::filesystem;
-
 constexpr double kDeg = M_PI / 180.0;
 
-/// The key `file`, relative to the folder of the scenario; load errors at its line.
+/// The key `file`, relative to the folder of the scenario; an input file of the scenario.
 std::shared_ptr<const DavemlModel> read_law_model(const MapReader& r, Scenario& s) {
-  const Value file = r.require("file");
-  const std::string name = file.string();
-  if (name.empty()) {
-    file.fail("must name a DAVE-ML file");
-  }
-  const fs::path path =
-      fs::path(name).is_absolute() ? fs::path(name) : (fs::path(r.file()).parent_path() / name).lexically_normal();
-  try {
-    auto model = std::make_shared<const DavemlModel>(load_daveml(path.string()));
-    s.input_files.push_back(path.string());
-    return model;
-  } catch (const ConfigError& e) {
-    file.fail(e.what());
-  }
+  std::string path;
+  auto model = read_daveml_file(r.require("file"), &path);
+  s.input_files.push_back(path);
+  return model;
 }
 
 /// Throws the ConfigError of `check` (its message names the key) at `v`'s line.

@@ -2,36 +2,17 @@
 // propulsion unit `{name: ..., model: daveml, file: ...}` (docs/scenario_format.md, "DAVE-ML force
 // components"), registered in src/io/component_kinds.cpp.
 
-#include <filesystem>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "io/internal/component_kinds.hpp"
-#include "uavdyn/io/daveml_file.hpp"
+#include "io/internal/daveml_file_key.hpp"
 
 namespace uavdyn::io_detail {
 
 namespace {
-
-namespace fs = std::filesystem;
-
-/// The model of the `file` key, relative to the folder of the YAML file; load errors at its line.
-std::shared_ptr<const DavemlModel> read_model(const MapReader& r) {
-  const Value file = r.require("file");
-  const std::string name = file.string();
-  if (name.empty()) {
-    file.fail("must name a DAVE-ML file");
-  }
-  const fs::path path =
-      fs::path(name).is_absolute() ? fs::path(name) : (fs::path(r.file()).parent_path() / name).lexically_normal();
-  try {
-    return std::make_shared<const DavemlModel>(load_daveml(path.string()));
-  } catch (const ConfigError& e) {
-    file.fail(e.what());
-  }
-}
 
 /// A mapping {model variable: key} read with `parse` (a key to an optional enumerator).
 template <class E, class Parse>
@@ -74,9 +55,10 @@ std::string choices() {
 DavemlForcesParams read_daveml(const MapReader& r, std::string name) {
   DavemlForcesParams p;
   p.name = std::move(name);
-  p.model = read_model(r);
+  p.model = read_daveml_file(r.require("file"));
   p.inputs = read_map<DavemlInput>(r, "inputs", daveml_input_from_string, choices<DavemlInput, kDavemlInputCount>());
-  p.outputs = read_map<DavemlOutput>(r, "outputs", daveml_output_from_string, choices<DavemlOutput, kDavemlOutputCount>());
+  p.outputs =
+      read_map<DavemlOutput>(r, "outputs", daveml_output_from_string, choices<DavemlOutput, kDavemlOutputCount>());
   p.p_BoP_B = r.vec3_or("reference_point_m", Vec3::Zero(), "x, y, z in B");
   r.validated([&](const std::string& prefix) { p.validate(prefix); });
   return p;

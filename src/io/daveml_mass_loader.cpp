@@ -3,14 +3,14 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 
+#include "io/internal/daveml_file_key.hpp"
 #include "io/internal/daveml_mass.hpp"
 #include "uavdyn/daveml/units.hpp"
-#include "uavdyn/io/daveml_file.hpp"
 
 namespace uavdyn::io_detail {
 
@@ -25,22 +25,13 @@ bool same_name(std::string_view a, std::string_view b) {
 }  // namespace
 
 std::pair<MassProperties, Vec3> read_daveml_mass(const Value& entry) {
-  namespace fs = std::filesystem;
   // A file name, or {file, set: {variable: value in the file's units}}.
   std::optional<MapReader> map;
   if (entry.is_map()) {
     map.emplace(entry, std::initializer_list<std::string_view>{"file", "set"});
   }
   const Value file = map ? map->require("file") : entry;
-  const std::string name = file.string();
-  const fs::path path =
-      fs::path(name).is_absolute() ? fs::path(name) : (fs::path(file.file()).parent_path() / name).lexically_normal();
-  std::optional<DavemlModel> model;
-  try {
-    model.emplace(load_daveml(path.string()));
-  } catch (const ConfigError& e) {
-    file.fail(e.what());
-  }
+  const std::shared_ptr<const DavemlModel> model = read_daveml_file(file);
   const daveml::Program& program = model->program;
   daveml::ProgramData data = program.make_data();
   if (map) {

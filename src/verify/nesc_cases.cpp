@@ -1,5 +1,6 @@
 // The NESC check-cases that ship with uavdyn and their tolerances (uavdyn/verify/nesc.hpp).
 
+#include <initializer_list>
 #include <map>
 #include <string>
 #include <vector>
@@ -89,6 +90,15 @@ const std::map<std::string, NescVariableRule>& f16_rules() {
   return rules;
 }
 
+/// Excuses of `variables` over the whole flight, for one reason.
+std::vector<NescExcuse> whole_flight(std::initializer_list<const char*> variables, const std::string& why) {
+  std::vector<NescExcuse> out;
+  for (const char* v : variables) {
+    out.push_back({v, 0, 1e9, why});
+  }
+  return out;
+}
+
 // The known differences of the closed-loop F-16 cases (13 to 16), not yet explained; each is
 // compared and reported with its worst excess (`uavdyn verify --json`, NescComparison::excused).
 const std::vector<NescExcuse>& lateral_at_start() {
@@ -111,14 +121,10 @@ const std::vector<NescExcuse>& airspeed_hold() {
       "airspeed hold, unexplained: uavdyn's dynamic pressure is 0.002 lbf/ft^2 (7e-6) above every tool's and its "
       "true airspeed 4e-6 above from the first sample on, and the position along the path follows (2e-7 deg in "
       "20 s); the law's equivalent airspeed is Va sqrt(rho / 1.225 kg/m^3) and its command the trim's";
-  static const std::vector<NescExcuse> e = [&] {
-    std::vector<NescExcuse> out;
-    for (const char* v : {"dynamicPressure_lbf_ft2", "trueAirspeed_nmi_h", "mach", "feVelocity_ft_s_X",
-                          "feVelocity_ft_s_Y", "airDensity_slug_ft3", "latitude_deg", "longitude_deg"}) {
-      out.push_back({v, 0, 1e9, kWhy});
-    }
-    return out;
-  }();
+  static const std::vector<NescExcuse> e =
+      whole_flight({"dynamicPressure_lbf_ft2", "trueAirspeed_nmi_h", "mach", "feVelocity_ft_s_X", "feVelocity_ft_s_Y",
+                    "airDensity_slug_ft3", "latitude_deg", "longitude_deg"},
+                   kWhy);
   return e;
 }
 const std::vector<NescExcuse>& lateral_path() {
@@ -126,15 +132,10 @@ const std::vector<NescExcuse>& lateral_path() {
       "lateral path, unexplained: small differences of the lateral path (yaw 0.005-0.02 deg, position 1e-6 deg, "
       "climb rate 9 ft/min) that the step's effect does not cover; in 13p4 uavdyn measures the lateral deviation "
       "from a line in the tangent plane of the start, and the tools' definition is not known";
-  static const std::vector<NescExcuse> e = [&] {
-    std::vector<NescExcuse> out;
-    for (const char* v : {"eulerAngle_deg_Yaw", "eulerAngle_deg_Roll", "bodyAngularRateWrtEi_deg_s_Roll",
-                          "bodyAngularRateWrtEi_deg_s_Yaw", "latitude_deg", "longitude_deg",
-                          "altitudeRateWrtMsl_ft_min", "altitudeMsl_ft", "aero_body"}) {
-      out.push_back({v, 0, 1e9, kWhy});
-    }
-    return out;
-  }();
+  static const std::vector<NescExcuse> e = whole_flight(
+      {"eulerAngle_deg_Yaw", "eulerAngle_deg_Roll", "bodyAngularRateWrtEi_deg_s_Roll", "bodyAngularRateWrtEi_deg_s_Yaw",
+       "latitude_deg", "longitude_deg", "altitudeRateWrtMsl_ft_min", "altitudeMsl_ft", "aero_body"},
+      kWhy);
   return e;
 }
 
