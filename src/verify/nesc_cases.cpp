@@ -99,18 +99,16 @@ std::vector<NescExcuse> whole_flight(std::initializer_list<const char*> variable
   return out;
 }
 
-// The known differences of the closed-loop F-16 cases (13 to 16), not yet explained; each is
-// compared and reported with its worst excess (`uavdyn verify --json`, NescComparison::excused).
+// The known differences of the closed-loop F-16 cases (13 to 16), each compared and reported with
+// its worst excess (NescComparison::excused); the first is explained, the other two are not yet.
 const std::vector<NescExcuse>& lateral_at_start() {
   static const std::string kWhy =
-      "lateral start: the trim is longitudinal, as the tools', and their lateral states at t = 0 differ among "
-      "themselves (roll -0.17 to 0 deg in cases 13, -0.08 to 0 in case 15, where at the pole their yaw rates are 0, "
-      "-0.004 and -1.764 deg/s: zero "
-      "relative to inertial space, to the Earth and to the local NED, whose transport rate 3 nmi from the pole is "
-      "1.76 deg/s). uavdyn starts at zero relative to the NED (its rates equal sim 05's to 1e-6 deg/s), and its "
-      "law's first sample answers that rate with the surfaces: side force, roll and yaw moments at t = 0 outside "
-      "the envelope (case 15: 216 lbf, 404 and 3,580 ft lbf; cases 13: 0.34 lbf and 27 ft lbf), inside from the "
-      "next sample on";
+      "lateral start, explained: at t = 0 the tools log the loads of the first trim's surfaces (SAS and autopilot "
+      "off: aileron and rudder 0), before their law's first output; uavdyn logs them after it, when the SAS has "
+      "answered the body rates of the start (zero relative to the local NED, as sim 05's; at the pole, case 15, "
+      "1.764 deg/s of yaw). With the lateral surfaces at zero, uavdyn's loads at t = 0 are sim 05's to 0.001 lbf "
+      "and 0.01 ft lbf (tests/reference/test_nesc_f16.cpp); with the law's first output they are up to 216 lbf "
+      "and 3,580 ft lbf (case 15) outside the envelope";
   static const std::vector<NescExcuse> e = {{"aero_bodyForce_lbf_Y", 0, 0, kWhy},
                                             {"aero_bodyMoment_ftlbf_L", 0, 0, kWhy},
                                             {"aero_bodyMoment_ftlbf_N", 0, 0, kWhy}};

@@ -5,14 +5,17 @@
 // what is particular to the F-16: its scenarios, its trim, and the cases' excused samples.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
-#include <set>
+#include <map>
 #include <string>
+#include <vector>
 
 #include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/assembly/scenario_flight.hpp"
 #include "uavdyn/io/scenario.hpp"
+#include "uavdyn/sim/log_columns.hpp"
 #include "uavdyn/verify/nesc.hpp"
 
 namespace uavdyn {
@@ -83,6 +86,60 @@ TEST(NescF16, Atmos13p1TrimsTheLawAsFlownAndStartsSteady) {
   ASSERT_EQ(r.reason, StopReason::completed) << r.message;
   // The tools' altitude moves by less than 0.05 ft in the first 4 s (the digest's samples).
   EXPECT_LT(std::abs(h_last - h0), 0.05 * 0.3048);
+}
+
+/// The aerodynamic loads at the start, in NESC units, with the law's first commands or with the
+/// lateral surfaces at zero.
+std::map<std::string, double> loads_at_start(const ScenarioFlight& flight, bool lateral_surfaces) {
+  Controls u = flight.law_trim()->controls;
+  if (!lateral_surfaces) {
+    u.aileron = 0.0;
+    u.rudder = 0.0;
+  }
+  const Model& m = flight.model();
+  LogOptions options;
+  options.component_forces = true;
+  const std::vector<std::string> names = log_column_names(m, options);
+  std::vector<double> row(names.size());
+  const StateVector& x = flight.start().state;
+  fill_log_row(m, m.calc_flight_condition(0.0, x, u), x, row.data(), options);
+  std::map<std::string, double> out;
+  for (const auto& [variable, rule] : nesc_variable_rules(NescRuleSet::f16)) {
+    if (variable.rfind("aero_body", 0) == 0) {
+      const auto at = std::find(names.begin(), names.end(), rule.column) - names.begin();
+      out[variable] = row[static_cast<std::size_t>(at)] / rule.scale;
+    }
+  }
+  return out;
+}
+
+TEST(NescF16, TheToolsLogTheStartsLoadsBeforeTheLawsFirstOutput) {
+  // The excused lateral loads at t = 0 (cases 13 to 16): sim 05 starts with uavdyn's body rates
+  // (zero relative to the local NED; at the pole the transport rate, -1.764 deg/s of yaw), and its
+  // loads at t = 0 are uavdyn's with the lateral surfaces at zero, the first trim's (SAS and
+  // autopilot off): it logs them before its law's first output, uavdyn after it. Within the F-16
+  // rules' tolerance of the loads (0.1 lbf, 1 ft lbf); with the law's first output they differ by
+  // up to 3,580 ft lbf.
+  for (const char* file : {"atmos_13p1_f16_altitude_change.yaml", "atmos_15_f16_circle_north_pole.yaml"}) {
+    SCOPED_TRACE(file);
+    const ScenarioFlight flight(load_scenario(kSourceData.nesc(file)));
+    const std::map<std::string, double> trim_surfaces = loads_at_start(flight, false);
+    const std::map<std::string, double> law_surfaces = loads_at_start(flight, true);
+    const std::string id = std::string(file).find("15") != std::string::npos ? "Atmos_15" : "Atmos_13p1";
+    double worst_law = 0.0;
+    for (const NescSample& s : read_nesc_samples(kSourceData.reference("nesc/" + id + "_samples.csv"))) {
+      if (s.time != 0.0 || !trim_surfaces.count(s.variable)) continue;
+      ASSERT_EQ(s.sims.size(), 3u) << s.variable;  // sims 02, 04, 05
+      const double sim05 = s.sims[2];
+      const double tolerance = nesc_variable_rules(NescRuleSet::f16).at(s.variable).tolerance;
+      EXPECT_NEAR(trim_surfaces.at(s.variable), sim05, tolerance) << s.variable;
+      worst_law = std::max(worst_law, std::abs(law_surfaces.at(s.variable) - sim05) / tolerance);
+      std::cout << id << " t = 0 " << s.variable << ": sim 05 " << sim05 << ", uavdyn with the trim's surfaces "
+                << trim_surfaces.at(s.variable) << ", with the law's first output " << law_surfaces.at(s.variable)
+                << "\n";
+    }
+    EXPECT_GT(worst_law, 10.0);  // the law's first output is what puts them outside
+  }
 }
 
 TEST(NescF16, ExcusesNameComparedVariablesAndSpareTheOpenLoopCases) {
