@@ -2,7 +2,8 @@
 /// @file
 /// Scenario and vehicle files (YAML): loading them into validated configuration structs (plain
 /// data; uavdyn/assembly/build_model.hpp builds the Model from them). The schema, with every key,
-/// its unit, default and rule, is in docs/scenario_format.md; examples/nesc/ holds the NESC check-cases 1 to 10 in this format.
+/// its unit, default and rule, is in docs/scenario_format.md; examples/nesc/ holds the NESC
+/// check-cases 1 to 16 in this format (11 to 16 with a DAVE-ML `controller`).
 ///
 /// Units: SI, angles in degrees only in the files (converted to rad on load); every key whose unit
 /// could be ambiguous carries it in its name (`h_m`, `duration_s`, `density_kgpm3`).
