@@ -30,6 +30,7 @@ option(UAVDYN_WITH_MPI "Build the CLI's mc command with MPI when found (mpirun -
 include(GNUInstallDirs)
 include(cmake/uavdyn_warnings.cmake)
 include(cmake/uavdyn_lto.cmake)
+include(cmake/uavdyn_soname.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
@@ -42,6 +43,11 @@ if(UAVDYN_WITH_MPI)
   find_package(MPI COMPONENTS C)
   if(MPI_C_FOUND)
     set(UAVDYN_HAVE_MPI ON)
+    set(_mpi_libraries ${MPI_C_LIBRARIES})
+    list(FILTER _mpi_libraries INCLUDE REGEX "/lib(mpi|mpich)[^/]*$")
+    list(APPEND _mpi_libraries ${MPI_C_LIBRARIES})  # the first one when none is named libmpi*
+    list(GET _mpi_libraries 0 _mpi_library)
+    uavdyn_soname(UAVDYN_MPI_SONAME "${_mpi_library}")  # opened with dlopen (apps/uavdyn/mpi_library.hpp)
     message(STATUS "uavdyn mc: MPI ${MPI_C_VERSION} found (${MPIEXEC_EXECUTABLE}): runs split across ranks")
   else()
     message(STATUS "uavdyn mc: MPI not found: the mc command runs on one machine (apt-get install libopenmpi-dev "

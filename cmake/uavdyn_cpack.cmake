@@ -15,20 +15,30 @@ set(CPACK_PACKAGING_INSTALL_PREFIX ${CMAKE_INSTALL_PREFIX})
 set(CPACK_GENERATOR DEB)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # uavdyn_<version>_<arch>.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
-# The shared libraries that the CLI and the module link (fmt, yaml-cpp, MPI) by dpkg-shlibdeps; the
+# The shared libraries that the CLI and the module link (fmt, yaml-cpp) by dpkg-shlibdeps; the
 # headers' and the CMake package's own dependencies (find_dependency in uavdynConfig.cmake) by name.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libeigen3-dev (>= 3.4), libfmt-dev, libyaml-cpp-dev")
 if(UAVDYN_BUILD_PYTHON)
   string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", python3, python3-numpy")
 endif()
-# HDF5 is opened at run time (src/ensemble/internal/hdf5_library.hpp), so dpkg-shlibdeps does not
-# see it: the package that holds its soname is recommended (`uavdyn mc --trajectories` needs it).
-if(UAVDYN_HDF5_SONAME)
-  execute_process(COMMAND dpkg-query -S "*/${UAVDYN_HDF5_SONAME}" OUTPUT_VARIABLE _hdf5_owner ERROR_QUIET
-                  RESULT_VARIABLE _hdf5_query)
-  if(_hdf5_query EQUAL 0 AND _hdf5_owner MATCHES "^([^:, \n]+)")
-    set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "${CMAKE_MATCH_1}")
+# libxml2, HDF5 and MPI are opened at run time (cmake/uavdyn_soname.cmake), so dpkg-shlibdeps does
+# not see them: the package depends on the one that holds libxml2's soname (DAVE-ML files, `uavdyn
+# verify`) and recommends those of HDF5's (`uavdyn mc --trajectories`) and MPI's (`mpirun uavdyn mc`).
+if(UAVDYN_LIBXML2_SONAME)
+  uavdyn_soname_package(_xml_package "${UAVDYN_LIBXML2_SONAME}")
+  if(_xml_package)
+    string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", ${_xml_package}")
   endif()
+endif()
+set(_recommends "")
+foreach(_soname IN ITEMS ${UAVDYN_HDF5_SONAME} ${UAVDYN_MPI_SONAME})
+  uavdyn_soname_package(_package "${_soname}")
+  if(_package)
+    list(APPEND _recommends "${_package}")
+  endif()
+endforeach()
+if(_recommends)
+  list(JOIN _recommends ", " CPACK_DEBIAN_PACKAGE_RECOMMENDS)
 endif()
 include(CPack)

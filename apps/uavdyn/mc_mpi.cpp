@@ -9,6 +9,8 @@
 #ifdef UAVDYN_HAVE_MPI
 #include <mpi.h>
 
+#include "mpi_library.hpp"  // after <mpi.h>: MPI loaded on first use
+
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -82,8 +84,8 @@ int MpiWorld::max_of(int value) const {
 namespace {
 
 // A RunRecord as bytes: run, seed, values (count, doubles), reason, message (length, bytes),
-// t_end, steps, metrics (count, doubles), trajectory (count, doubles; 0 when not saved). Same machine representation on every rank (one
-// build on a homogeneous cluster); the doubles travel bit for bit.
+// t_end, steps, metrics (count, doubles), trajectory (count, doubles; 0 when not saved). Same machine representation on
+// every rank (one build on a homogeneous cluster); the doubles travel bit for bit.
 template <class T>
 void put(std::string& b, const T& x) {
   b.append(reinterpret_cast<const char*>(&x), sizeof x);
@@ -207,8 +209,8 @@ std::vector<RunRecord> gather_runs(const MpiWorld& world, const std::vector<RunR
 
 }  // namespace
 
-RanksOutcome run_ensemble_across_ranks(const MpiWorld& world, const Ensemble& ensemble,
-                                       const EnsembleOptions& whole, long runs, std::atomic<bool>& stop_request,
+RanksOutcome run_ensemble_across_ranks(const MpiWorld& world, const Ensemble& ensemble, const EnsembleOptions& whole,
+                                       long runs, std::atomic<bool>& stop_request,
                                        const volatile std::sig_atomic_t& local_signal,
                                        const std::function<void(long done, long total)>& progress) {
   const auto wall0 = std::chrono::steady_clock::now();

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <libxml/parser.h>
 #include <libxml/tree.h>
+
 #include <charconv>
 #include <climits>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <memory>
 #include <unordered_map>
 
+#include "daveml/internal/libxml2_library.hpp"  // after libxml2's headers: loaded on first use
 #include "uavdyn/core/closest_name.hpp"
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/core/printable.hpp"
@@ -95,16 +97,16 @@ struct OpInfo {
 
 const std::unordered_map<std::string_view, OpInfo>& operators() {
   static const std::unordered_map<std::string_view, OpInfo> table = {
-      {"plus", {Op::plus, 1, -1}},     {"minus", {Op::minus, 1, 2}},    {"times", {Op::times, 1, -1}},
-      {"divide", {Op::divide, 2, 2}},  {"power", {Op::power, 2, 2}},    {"abs", {Op::abs, 1, 1}},
-      {"root", {Op::root, 1, 1}},      {"exp", {Op::exp, 1, 1}},        {"ln", {Op::ln, 1, 1}},
-      {"log", {Op::log, 1, 1}},        {"sin", {Op::sin, 1, 1}},        {"cos", {Op::cos, 1, 1}},
-      {"tan", {Op::tan, 1, 1}},        {"arcsin", {Op::arcsin, 1, 1}},  {"arccos", {Op::arccos, 1, 1}},
-      {"arctan", {Op::arctan, 1, 1}},  {"min", {Op::min, 1, -1}},       {"max", {Op::max, 1, -1}},
-      {"floor", {Op::floor, 1, 1}},    {"ceiling", {Op::ceiling, 1, 1}}, {"eq", {Op::eq, 2, 2}},
-      {"neq", {Op::neq, 2, 2}},        {"lt", {Op::lt, 2, 2}},          {"leq", {Op::leq, 2, 2}},
-      {"gt", {Op::gt, 2, 2}},          {"geq", {Op::geq, 2, 2}},        {"and", {Op::and_, 1, -1}},
-      {"or", {Op::or_, 1, -1}},        {"not", {Op::not_, 1, 1}},
+      {"plus", {Op::plus, 1, -1}},    {"minus", {Op::minus, 1, 2}},     {"times", {Op::times, 1, -1}},
+      {"divide", {Op::divide, 2, 2}}, {"power", {Op::power, 2, 2}},     {"abs", {Op::abs, 1, 1}},
+      {"root", {Op::root, 1, 1}},     {"exp", {Op::exp, 1, 1}},         {"ln", {Op::ln, 1, 1}},
+      {"log", {Op::log, 1, 1}},       {"sin", {Op::sin, 1, 1}},         {"cos", {Op::cos, 1, 1}},
+      {"tan", {Op::tan, 1, 1}},       {"arcsin", {Op::arcsin, 1, 1}},   {"arccos", {Op::arccos, 1, 1}},
+      {"arctan", {Op::arctan, 1, 1}}, {"min", {Op::min, 1, -1}},        {"max", {Op::max, 1, -1}},
+      {"floor", {Op::floor, 1, 1}},   {"ceiling", {Op::ceiling, 1, 1}}, {"eq", {Op::eq, 2, 2}},
+      {"neq", {Op::neq, 2, 2}},       {"lt", {Op::lt, 2, 2}},           {"leq", {Op::leq, 2, 2}},
+      {"gt", {Op::gt, 2, 2}},         {"geq", {Op::geq, 2, 2}},         {"and", {Op::and_, 1, -1}},
+      {"or", {Op::or_, 1, -1}},       {"not", {Op::not_, 1, 1}},
   };
   return table;
 }
@@ -114,8 +116,8 @@ std::vector<std::string> operator_names() {
   for (const auto& [k, v] : operators()) {
     names.emplace_back(k);
   }
-  names.insert(names.end(), {"apply", "ci", "cn", "piecewise", "piece", "otherwise", "csymbol", "pi",
-                             "exponentiale", "true", "false", "logbase", "degree", "sqrt"});
+  names.insert(names.end(), {"apply", "ci", "cn", "piecewise", "piece", "otherwise", "csymbol", "pi", "exponentiale",
+                             "true", "false", "logbase", "degree", "sqrt"});
   return names;
 }
 
@@ -152,7 +154,8 @@ class Parser {
     std::size_t i = 0;
     while (i < text.size()) {
       const std::size_t j = text.find_first_of(", \t\r\n", i);
-      const std::string_view item = std::string_view(text).substr(i, j == std::string::npos ? std::string::npos : j - i);
+      const std::string_view item =
+          std::string_view(text).substr(i, j == std::string::npos ? std::string::npos : j - i);
       if (!trim(item).empty()) {
         out.push_back(number(n, item, fmt::format("{} value {}", what, out.size() + 1)));
       }
@@ -246,7 +249,7 @@ class Parser {
     }
     const int count = static_cast<int>(e.args.size()) - (e.has_qualifier ? 1 : 0);
     if (count < info.min_args || (info.max_args >= 0 && count > info.max_args)) {
-      const std::string rule = info.max_args < 0           ? fmt::format("at least {}", info.min_args)
+      const std::string rule = info.max_args < 0                ? fmt::format("at least {}", info.min_args)
                                : info.min_args == info.max_args ? fmt::format("{}", info.min_args)
                                                                 : fmt::format("{} or {}", info.min_args, info.max_args);
       fail(op, fmt::format("variableDef '{}': <{}> has {} operands: it takes {}", var, op_name, count, rule));
@@ -574,8 +577,7 @@ Document parse_document(std::string_view xml, const std::string& file) {
     while (!reason.empty() && (reason.back() == '\n' || reason.back() == ' ')) {
       reason.pop_back();
     }
-    throw ConfigError(fmt::format("{}:{}: not well-formed XML: {}", shown, first.line,
-                                  printable(reason, 160)));
+    throw ConfigError(fmt::format("{}:{}: not well-formed XML: {}", shown, first.line, printable(reason, 160)));
   }
   const xmlNode* root = xmlDocGetRootElement(doc.get());
   if (root == nullptr || name_of(root) != "DAVEfunc") {

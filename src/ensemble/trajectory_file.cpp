@@ -135,7 +135,7 @@ std::vector<unsigned char> build_image(const TrajectoryPlan& plan, const Traject
 
 }  // namespace
 
-bool trajectory_files_supported() { return hdf5::library().handle != nullptr; }
+bool trajectory_files_supported() { return hdf5::library().so.usable(); }
 #else
 bool trajectory_files_supported() { return false; }
 #endif

@@ -20,7 +20,11 @@ deb=${debs[0]}
 echo "package: $(basename "$deb") ($(du -k "$deb" | cut -f1) KiB)"
 got=$(dpkg-deb -f "$deb" Version)
 [ "$got" = "$version" ] || fail "the package's Version is $got, the project version is $version"
-dpkg-deb -f "$deb" Depends
+depends=$(dpkg-deb -f "$deb" Depends)
+echo "Depends: $depends"
+echo "Recommends: $(dpkg-deb -f "$deb" Recommends)"
+# libxml2 is opened with dlopen (dpkg-shlibdeps cannot see it): the package must name it itself.
+case $depends in *libxml2*) ;; *) fail "the package's Depends lack libxml2 (DAVE-ML): $depends" ;; esac
 
 root=$work/root
 dpkg-deb -x "$deb" "$root"

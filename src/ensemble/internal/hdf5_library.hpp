@@ -6,19 +6,18 @@
 // and globals that trajectory_file.cpp uses into calls through pointers from dlopen/dlsym of the
 // library whose soname CMake found (UAVDYN_HDF5_SONAME), so the sources keep HDF5's own names.
 
-#include <dlfcn.h>
 #include <hdf5.h>
 
 #include <stdexcept>
 #include <string>
-#include <type_traits>
+
+#include "uavdyn/core/shared_library.hpp"
 
 namespace uavdyn::hdf5 {
 
 /// The HDF5 functions and global identifiers that trajectory_file.cpp uses, from the library.
 struct Library {
-  void* handle = nullptr;  ///< nullptr when the library could not be loaded (`error` says why)
-  std::string error;
+  SharedLibrary so{UAVDYN_HDF5_SONAME};  ///< usable() when every symbol below was found
   decltype(&::H5open) open = nullptr;
   decltype(&::H5check_version) check_version = nullptr;
   decltype(&::H5Eset_auto2) Eset_auto2 = nullptr;
@@ -53,54 +52,38 @@ struct Library {
   hid_t* T_NATIVE_UINT64_g = nullptr;
 
   Library() {
-    handle = ::dlopen(UAVDYN_HDF5_SONAME, RTLD_NOW | RTLD_LOCAL);
-    if (handle == nullptr) {
-      const char* why = ::dlerror();
-      error = why != nullptr ? why : "cannot be loaded";
-      return;
-    }
-    const auto get = [this](auto& to, const char* name) {
-      void* p = ::dlsym(handle, name);
-      if (p == nullptr && error.empty()) {
-        error = std::string(UAVDYN_HDF5_SONAME ": no symbol ") + name;
-      }
-      to = reinterpret_cast<std::remove_reference_t<decltype(to)>>(p);
-    };
-    get(open, "H5open");
-    get(check_version, "H5check_version");
-    get(Eset_auto2, "H5Eset_auto2");
-    get(Screate, "H5Screate");
-    get(Screate_simple, "H5Screate_simple");
-    get(Sclose, "H5Sclose");
-    get(Acreate2, "H5Acreate2");
-    get(Awrite, "H5Awrite");
-    get(Aclose, "H5Aclose");
-    get(Tcopy, "H5Tcopy");
-    get(Tset_size, "H5Tset_size");
-    get(Tset_cset, "H5Tset_cset");
-    get(Tclose, "H5Tclose");
-    get(Dcreate2, "H5Dcreate2");
-    get(Dwrite, "H5Dwrite");
-    get(Dclose, "H5Dclose");
-    get(Pcreate, "H5Pcreate");
-    get(Pset_fapl_core, "H5Pset_fapl_core");
-    get(Pset_obj_track_times, "H5Pset_obj_track_times");
-    get(Pclose, "H5Pclose");
-    get(Fcreate, "H5Fcreate");
-    get(Fflush, "H5Fflush");
-    get(Fget_file_image, "H5Fget_file_image");
-    get(Fclose, "H5Fclose");
-    get(P_CLS_FILE_ACCESS_ID_g, "H5P_CLS_FILE_ACCESS_ID_g");
-    get(P_CLS_FILE_CREATE_ID_g, "H5P_CLS_FILE_CREATE_ID_g");
-    get(P_CLS_DATASET_CREATE_ID_g, "H5P_CLS_DATASET_CREATE_ID_g");
-    get(T_C_S1_g, "H5T_C_S1_g");
-    get(T_NATIVE_UCHAR_g, "H5T_NATIVE_UCHAR_g");
-    get(T_NATIVE_DOUBLE_g, "H5T_NATIVE_DOUBLE_g");
-    get(T_NATIVE_INT64_g, "H5T_NATIVE_INT64_g");
-    get(T_NATIVE_UINT64_g, "H5T_NATIVE_UINT64_g");
-    if (!error.empty()) {
-      handle = nullptr;  // left loaded (a process loads it once); unusable without every symbol
-    }
+    so.bind(open, "H5open");
+    so.bind(check_version, "H5check_version");
+    so.bind(Eset_auto2, "H5Eset_auto2");
+    so.bind(Screate, "H5Screate");
+    so.bind(Screate_simple, "H5Screate_simple");
+    so.bind(Sclose, "H5Sclose");
+    so.bind(Acreate2, "H5Acreate2");
+    so.bind(Awrite, "H5Awrite");
+    so.bind(Aclose, "H5Aclose");
+    so.bind(Tcopy, "H5Tcopy");
+    so.bind(Tset_size, "H5Tset_size");
+    so.bind(Tset_cset, "H5Tset_cset");
+    so.bind(Tclose, "H5Tclose");
+    so.bind(Dcreate2, "H5Dcreate2");
+    so.bind(Dwrite, "H5Dwrite");
+    so.bind(Dclose, "H5Dclose");
+    so.bind(Pcreate, "H5Pcreate");
+    so.bind(Pset_fapl_core, "H5Pset_fapl_core");
+    so.bind(Pset_obj_track_times, "H5Pset_obj_track_times");
+    so.bind(Pclose, "H5Pclose");
+    so.bind(Fcreate, "H5Fcreate");
+    so.bind(Fflush, "H5Fflush");
+    so.bind(Fget_file_image, "H5Fget_file_image");
+    so.bind(Fclose, "H5Fclose");
+    so.bind(P_CLS_FILE_ACCESS_ID_g, "H5P_CLS_FILE_ACCESS_ID_g");
+    so.bind(P_CLS_FILE_CREATE_ID_g, "H5P_CLS_FILE_CREATE_ID_g");
+    so.bind(P_CLS_DATASET_CREATE_ID_g, "H5P_CLS_DATASET_CREATE_ID_g");
+    so.bind(T_C_S1_g, "H5T_C_S1_g");
+    so.bind(T_NATIVE_UCHAR_g, "H5T_NATIVE_UCHAR_g");
+    so.bind(T_NATIVE_DOUBLE_g, "H5T_NATIVE_DOUBLE_g");
+    so.bind(T_NATIVE_INT64_g, "H5T_NATIVE_INT64_g");
+    so.bind(T_NATIVE_UINT64_g, "H5T_NATIVE_UINT64_g");
   }
 };
 
@@ -113,8 +96,8 @@ inline const Library& library() {
 /// The library, or std::runtime_error naming what could not be loaded.
 inline const Library& loaded() {
   const Library& lib = library();
-  if (lib.handle == nullptr) {
-    throw std::runtime_error("trajectories: HDF5 cannot be loaded: " + lib.error);
+  if (!lib.so.usable()) {
+    throw std::runtime_error("trajectories: HDF5 cannot be loaded: " + lib.so.error());
   }
   return lib;
 }

@@ -27,9 +27,7 @@ void throw_config_error(const std::string& file, int line, const std::string& me
   throw ConfigError(fmt::format("{}: {}", file, message));
 }
 
-YAML::Node load_yaml_file(const std::string& path) {
-  return parse_yaml_text(read_input_file(path), path);
-}
+YAML::Node load_yaml_file(const std::string& path) { return parse_yaml_text(read_input_file(path), path); }
 
 namespace {
 
@@ -47,10 +45,8 @@ class DroppingHandler final : public YAML::EventHandler {
   void OnMapEnd() override {}
 };
 
-/// The number of documents in `text`, counted with yaml-cpp's event parser and stopped at `cap`.
-/// yaml-cpp 0.7's LoadAll loops for ever on a text that starts with a flow indicator outside a
-/// flow collection (",a", "!x,"): its parser returns an empty document without consuming the token,
-/// again and again (found by fuzzing). The count stops at the cap instead.
+}  // namespace
+
 int count_documents(const std::string& text, int cap) {
   std::istringstream in(text);
   YAML::Parser parser(in);
@@ -62,16 +58,43 @@ int count_documents(const std::string& text, int cap) {
   return n;
 }
 
+namespace {
+
+/// Whether a line of `text` starts with a document marker ("---", "...") or a directive ("%").
+bool has_marker_line(std::string_view text) {
+  for (std::size_t at = 0; at < text.size();) {
+    const std::string_view line = text.substr(at);
+    if (line.front() == '%' || line.substr(0, 3) == "---" || line.substr(0, 3) == "...") {
+      return true;
+    }
+    const std::size_t end = text.find_first_of("\n\r", at);
+    if (end == std::string_view::npos) {
+      break;
+    }
+    at = end + 1;
+  }
+  return false;
+}
+
 }  // namespace
+
+bool is_only_document(const YAML::Node& first, std::string_view text) {
+  if (!first.IsMap() || first.Style() != YAML::EmitterStyle::Block || first.size() == 0) {
+    return false;
+  }
+  const YAML::Mark key = first.begin()->first.Mark();
+  return !key.is_null() && key.column == 0 && !has_marker_line(text);
+}
 
 YAML::Node parse_yaml_text(const std::string& text, const std::string& path) {
   constexpr int kDocumentCap = 1000;  // no configuration file holds this many documents
   int documents = 0;
   YAML::Node root(YAML::NodeType::Null);
   try {
-    documents = count_documents(text, kDocumentCap);
-    if (documents == 1) {
-      root = YAML::Load(text);
+    root = YAML::Load(text);
+    documents = is_only_document(root, text) ? 1 : count_documents(text, kDocumentCap);
+    if (documents != 1) {
+      root = YAML::Node(YAML::NodeType::Null);
     }
   } catch (const YAML::DeepRecursion& e) {
     throw_config_error(path, e.mark.is_null() ? 0 : e.mark.line + 1,
@@ -162,8 +185,10 @@ double Value::number() const {
     fail(fmt::format("expected a number, got the quoted string \"{}\"", printable(s)));
   }
   if (is_tagged(node_)) {
-    fail_plain(fmt::format("expected a plain number, got a value with the YAML tag {} (write the number "
-                           "without a tag)", printable(node_.Tag())));
+    fail_plain(
+        fmt::format("expected a plain number, got a value with the YAML tag {} (write the number "
+                    "without a tag)",
+                    printable(node_.Tag())));
   }
   if (is_non_finite_word(s)) {
     fail("must be finite (NaN and infinity are not allowed)");
@@ -282,8 +307,9 @@ MapReader::MapReader(const Value& value, std::initializer_list<std::string_view>
     }
     const std::string& name = key.Scalar();
     if (is_tagged(key) || is_quoted(key)) {
-      throw_config_error(file(), line, fmt::format("key '{}' {}: keys must be plain words (no quotes or tags)",
-                                                   printable(name), where));
+      throw_config_error(
+          file(), line,
+          fmt::format("key '{}' {}: keys must be plain words (no quotes or tags)", printable(name), where));
     }
     if (std::find(allowed_.begin(), allowed_.end(), name) == allowed_.end()) {
       // The closest allowed key, or the closest old name of one, reported as its new name.
@@ -300,8 +326,8 @@ MapReader::MapReader(const Value& value, std::initializer_list<std::string_view>
       std::string message = fmt::format("unknown key '{}' {}", printable(name), where);
       const std::string renamed_as = renamed_hint(name, allowed_);
       message += !renamed_as.empty() ? renamed_as
-                 : guess         ? fmt::format(" (did you mean '{}'?)", *guess)
-                                 : fmt::format(" (allowed: {})", fmt::join(allowed_, ", "));
+                 : guess             ? fmt::format(" (did you mean '{}'?)", *guess)
+                                     : fmt::format(" (allowed: {})", fmt::join(allowed_, ", "));
       throw_config_error(file(), line, message);
     }
     if (const Entry* first = find_entry(name)) {

@@ -46,6 +46,22 @@ YAML::Node load_yaml_file(const std::string& path);
 /// the text in messages.
 YAML::Node parse_yaml_text(const std::string& text, const std::string& path);
 
+/// The number of documents in `text`, counted with yaml-cpp's event parser and stopped at `cap`.
+/// yaml-cpp 0.7's LoadAll loops for ever on a text that starts with a flow indicator outside a
+/// flow collection (",a", "!x,"): its parser returns an empty document without consuming the token,
+/// again and again (found by fuzzing). The count stops at the cap instead. Throws yaml-cpp's
+/// exceptions for malformed YAML.
+int count_documents(const std::string& text, int cap);
+
+/// Whether `first`, the first document that yaml-cpp parsed from `text`, is provably the text's
+/// only one, so that the documents need not be counted by a second parse (issue #22, start-up:
+/// the count was half of `uavdyn sim`'s YAML time). True for a block mapping whose first key is at
+/// column 0 in a text with no line that starts with "---", "..." or "%": yaml-cpp ends such a
+/// mapping only at the end of the stream or at a document marker or directive at the start of a
+/// line (a flow indicator or a dedent at column 0 is an error inside it). False does not mean
+/// that there are more documents: the text is then counted.
+bool is_only_document(const YAML::Node& first, std::string_view text);
+
 class MapReader;
 class Value;
 
@@ -178,9 +194,8 @@ class MapReader {
   const Entry* find_entry(std::string_view key) const;
   /// Line of a (possibly dotted) key below this mapping, or this mapping's line when absent.
   int find_line(std::string_view dotted_key) const;
-  [[noreturn]] void rethrow_located(
-      const std::string& message,
-      std::initializer_list<std::pair<std::string_view, std::string_view>> aliases) const;
+  [[noreturn]] void rethrow_located(const std::string& message,
+                                    std::initializer_list<std::pair<std::string_view, std::string_view>> aliases) const;
 
   Value self_;
   std::vector<Entry> entries_;
