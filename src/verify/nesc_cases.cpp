@@ -100,7 +100,7 @@ std::vector<NescExcuse> whole_flight(std::initializer_list<const char*> variable
 }
 
 // The known differences of the closed-loop F-16 cases (13 to 16), each compared and reported with
-// its worst excess (NescComparison::excused); the first is explained, the other two are not yet.
+// its worst excess (NescComparison::excused); the first two are explained, the third is not yet.
 const std::vector<NescExcuse>& lateral_at_start() {
   static const std::string kWhy =
       "lateral start, explained: at t = 0 the tools log the loads of the first trim's surfaces (SAS and autopilot "
@@ -116,9 +116,12 @@ const std::vector<NescExcuse>& lateral_at_start() {
 }
 const std::vector<NescExcuse>& airspeed_hold() {
   static const std::string kWhy =
-      "airspeed hold, unexplained: uavdyn's dynamic pressure is 0.002 lbf/ft^2 (7e-6) above every tool's and its "
-      "true airspeed 4e-6 above from the first sample on, and the position along the path follows (2e-7 deg in "
-      "20 s); the law's equivalent airspeed is Va sqrt(rho / 1.225 kg/m^3) and its command the trim's";
+      "airspeed hold, explained: before any command each tool's flight leaves its own start (sim 05's true "
+      "airspeed falls 0.0017 kt, 5e-6, in its first 0.2 s and its dynamic pressure 0.0028 lbf/ft^2; sim 04's "
+      "dynamic pressure falls 0.13 lbf/ft^2; sim 02's airspeed rises), while uavdyn's starts at its law's "
+      "equilibrium (the two-stage trim) and holds the start's airspeed, sim 05's at t = 0; uavdyn then stays "
+      "above sim 05 by that fall, 0.0019 lbf/ft^2 (7e-6) of dynamic pressure, and the position along the path "
+      "follows (2e-7 deg in 20 s; tests/reference/test_nesc_f16.cpp)";
   static const std::vector<NescExcuse> e =
       whole_flight({"dynamicPressure_lbf_ft2", "trueAirspeed_nmi_h", "mach", "feVelocity_ft_s_X", "feVelocity_ft_s_Y",
                     "airDensity_slug_ft3", "latitude_deg", "longitude_deg"},

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -140,6 +141,41 @@ TEST(NescF16, TheToolsLogTheStartsLoadsBeforeTheLawsFirstOutput) {
     }
     EXPECT_GT(worst_law, 10.0);  // the law's first output is what puts them outside
   }
+}
+
+TEST(NescF16, TheToolsAirspeedMovesBeforeTheFirstCommandAndUavdynsHoldsItsStart) {
+  // The excused airspeed-hold samples (cases 13 to 16): before 13p2's command (t = 5 s) each
+  // tool's flight has left its own start (sim 05's true airspeed falls 0.0017 kt, 5e-6, in its
+  // first 0.2 s; sim 04's dynamic pressure 0.13 lbf/ft^2), while uavdyn's starts at its law's
+  // equilibrium (the two-stage trim) and holds the start's airspeed, sim 05's at t = 0. After the
+  // command uavdyn stays above sim 05 by that fall.
+  const ScenarioFlight flight(load_scenario(kSourceData.nesc("atmos_13p2_f16_airspeed_change.yaml")));
+  const auto law = flight.make_controller();
+  const double kt_per_mps = 1.0 / nesc_variable_rules(NescRuleSet::f16).at("trueAirspeed_nmi_h").scale;
+  std::map<int, double> uavdyn_kt;  // at the 1 Hz samples
+  const SimResult r = flight.fly(*law, [&](const FlightCondition& fc, const StateVector&) {
+    uavdyn_kt[static_cast<int>(std::lround(fc.t))] = fc.air.airspeed * kt_per_mps;
+  });
+  ASSERT_EQ(r.reason, StopReason::completed) << r.message;
+  std::map<int, double> sim05_kt, sim04_psf;
+  for (const NescSample& s : read_nesc_samples(kSourceData.reference("nesc/Atmos_13p2_samples.csv"))) {
+    const int t = static_cast<int>(std::lround(s.time));
+    if (s.variable == "trueAirspeed_nmi_h" && s.sims.size() == 2) sim05_kt[t] = s.sims[1];        // sims 02, 05
+    if (s.variable == "dynamicPressure_lbf_ft2" && s.sims.size() == 2) sim04_psf[t] = s.sims[0];  // 04, 05
+  }
+  ASSERT_TRUE(sim05_kt.count(0) && sim05_kt.count(5) && sim05_kt.count(20) && sim04_psf.count(0) && sim04_psf.count(5));
+  const double fall = sim05_kt.at(0) - sim05_kt.at(5);
+  std::ostringstream line;
+  line.precision(9);
+  line << "Atmos_13p2 true airspeed (kt): uavdyn " << uavdyn_kt.at(0) << " at 0 s, " << uavdyn_kt.at(5) << " at 5 s, "
+       << uavdyn_kt.at(20) << " at 20 s; sim 05 " << sim05_kt.at(0) << ", " << sim05_kt.at(5) << ", " << sim05_kt.at(20)
+       << "; sim 04's dynamic pressure " << sim04_psf.at(0) << " -> " << sim04_psf.at(5) << " lbf/ft^2\n";
+  std::cout << line.str();
+  EXPECT_NEAR(uavdyn_kt.at(0), sim05_kt.at(0), 1e-4);           // the same start
+  EXPECT_GT(fall, 1e-3);                                        // sim 05 moved before the command
+  EXPECT_LT(sim04_psf.at(5) - sim04_psf.at(0), -0.1);           // and so did sim 04
+  EXPECT_NEAR(uavdyn_kt.at(5), uavdyn_kt.at(0), 1e-5);          // uavdyn did not
+  EXPECT_NEAR(uavdyn_kt.at(20) - sim05_kt.at(20), fall, 2e-4);  // the excused offset is that fall
 }
 
 TEST(NescF16, ExcusesNameComparedVariablesAndSpareTheOpenLoopCases) {
