@@ -8,15 +8,15 @@
 
 #include "uavdyn/assembly/build_model.hpp"
 #include "uavdyn/dynamics/model.hpp"
+#include "uavdyn/env/turbulence.hpp"
 #include "uavdyn/forces/constant_aero.hpp"
-#include "uavdyn/sim/integrators.hpp"
-#include "uavdyn/sim/simulator.hpp"
-#include "uavdyn/sim/step_core.hpp"
+#include "uavdyn/forces/propulsion.hpp"
 #include "uavdyn/io/scenario.hpp"
 #include "uavdyn/io/scenario_start.hpp"
 #include "uavdyn/sim/control_timeline.hpp"
-#include "uavdyn/env/turbulence.hpp"
-#include "uavdyn/forces/propulsion.hpp"
+#include "uavdyn/sim/integrators.hpp"
+#include "uavdyn/sim/simulator.hpp"
+#include "uavdyn/sim/step_core.hpp"
 
 #include <array>
 #include <string>
@@ -146,6 +146,7 @@ void run_rk4_steps(benchmark::State& state, const uavdyn::Scenario& sc) {
   long n = 0;
   for (auto _ : state) {
     model.calc_step_inputs(fc0, noise, in);  // per step, as the stepping core computes them
+    model.expand_about(x, data);             // and the stages' expansion, as it does at a step's end
     rk4_step(f, t, x, 0.01, ws);
     normalize_attitude(x);
     benchmark::DoNotOptimize(x.data());
@@ -235,9 +236,7 @@ uavdyn::Scenario make_aerosonde_scenario(bool realistic, int extras) {
 void BM_AerosondeEarthRk4Step(benchmark::State& state) {
   run_rk4_steps(state, make_aerosonde_scenario(state.range(0) != 0, static_cast<int>(state.range(1))));
 }
-BENCHMARK(BM_AerosondeEarthRk4Step)
-    ->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4}})
-    ->ArgNames({"realistic", "extras"});
+BENCHMARK(BM_AerosondeEarthRk4Step)->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4}})->ArgNames({"realistic", "extras"});
 
 // The same pair through the stepping core (BM_AerosondeStepCore), the airframe as bundled.
 void BM_AerosondeEarthStepCore(benchmark::State& state) {

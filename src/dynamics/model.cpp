@@ -1,7 +1,7 @@
 #include "uavdyn/dynamics/model.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 #include <utility>
 
 #include "uavdyn/core/error.hpp"
@@ -109,15 +109,16 @@ std::vector<std::string> Model::state_names() const {
 }
 
 FlightCondition Model::calc_flight_condition(double t, const StateVector& x, const Controls& u,
-                                             FlightConditionDetail detail) const {
+                                             FlightConditionDetail detail, const DerivativeData* expansion) const {
   FlightCondition fc;
-  fill_flight_condition(t, x, u, detail, fc, nullptr, nullptr);
+  fill_flight_condition(t, x, u, detail, fc, nullptr, nullptr, expansion);
   return fc;
 }
 
 UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x, const Controls& u,
                                                  FlightConditionDetail detail, FlightCondition& fc,
-                                                 const StepInputs* in, StateVector* xdot) const {
+                                                 const StepInputs* in, StateVector* xdot,
+                                                 const DerivativeData* expansion) const {
   const bool rigid_body_only = detail == FlightConditionDetail::rigid_body;
   if (rigid_body_only) {
     fc = FlightCondition{};  // what the detail leaves out at its defaults (a bare body: cheap)
@@ -168,7 +169,9 @@ UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x,
     // of its angles (docs/models.md, "Geodetic position and the NED rotation without
     // trigonometric calls").
     GeodeticTrig trig;
-    fc.geo = calc_geodetic(p, env_.earth.ellipsoid, trig);
+    if (expansion == nullptr || !expansion->geodetic_.calc(p, fc.geo, trig)) {
+      fc.geo = calc_geodetic(p, env_.earth.ellipsoid, trig);
+    }
     const Mat3 R_EN = calc_R_EN(trig);
     R_NB = R_EN.transpose() * R_XB;
     fc.R_NB = R_NB;
@@ -191,7 +194,9 @@ UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x,
     return;
   }
   fc.w_AB_B = w_EB_B;  // the air mass turns with the Earth
-  env_.atmosphere.calc(fc.geo.h, fc.atmosphere);
+  if (expansion == nullptr || !expansion->atmosphere_.calc(fc.geo.h, fc.atmosphere)) {
+    env_.atmosphere.calc(fc.geo.h, fc.atmosphere);
+  }
   fc.v_AB_B = v_B;
   if (env_.wind.is_calm()) {
     fc.v_NA_N.setZero();  // and no rotation of it
@@ -234,15 +239,15 @@ Wrench Model::calc_total_wrench(const FlightCondition& fc, const Controls& u, co
   return total;
 }
 
-void Model::calc_derivative(double t, const StateVector& x, const Controls& u, const StepInputs& in,
-                            StateVector& xdot, DerivativeData* data) const {
+void Model::calc_derivative(double t, const StateVector& x, const Controls& u, const StepInputs& in, StateVector& xdot,
+                            DerivativeData* data) const {
   if (data == nullptr) {
     DerivativeData local;
     calc_derivative(t, x, u, in, xdot, &local);
     return;
   }
   FlightCondition& fc = data->fc_;
-  fill_flight_condition(t, x, u, derivative_detail_, fc, &in, &xdot);
+  fill_flight_condition(t, x, u, derivative_detail_, fc, &in, &xdot, data);
   const Wrench w = calc_total_wrench(fc, u, x);
   RigidBodyInputs rb;
   rb.F_Bo_B = w.F_B;
@@ -252,6 +257,24 @@ void Model::calc_derivative(double t, const StateVector& x, const Controls& u, c
   for (const StateBlock* b : rate_blocks_) {
     b->calc_state_derivative(fc, u, x, in, xdot);
   }
+}
+
+void Model::expand_about(const StateVector& x, DerivativeData& data) const {
+  const Vec3 p = x.segment<3>(StateIndex::kPosition);
+  static_assert(GeodeticExpansion::kRadius == AtmosphereExpansion::kRadius);
+  if (data.expanded_ && (p - data.p_).squaredNorm() <= kReexpandDistance * kReexpandDistance) {
+    return;  // the stages of a step from here stay within the series' radius of its point
+  }
+  data.expanded_ = true;
+  data.p_ = p;
+  double h = env_.earth.origin.h - p.z();  // the flat Earth's height
+  if (env_.earth.kind == EarthKind::flat) {
+    data.geodetic_.clear();
+  } else {
+    data.geodetic_.reset(p, env_.earth.ellipsoid);
+    h = data.geodetic_.origin().h;
+  }
+  data.atmosphere_.reset(env_.atmosphere, h);
 }
 
 void Model::calc_step_inputs(const FlightCondition& fc, const std::array<double, 6>& noise, StepInputs& in) const {

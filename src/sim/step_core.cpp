@@ -1,7 +1,7 @@
 #include "uavdyn/sim/step_core.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -49,8 +49,8 @@ StepCore::StepCore(const Model& model, const StepCoreSettings& settings)
 
 void StepCore::reset(const StateVector& x0, double t0, const Controls& u) {
   if (x0.size() != model_.state_count()) {
-    throw ConfigError(fmt::format("step core: the state has {} entries, the model needs {}", x0.size(),
-                                  model_.state_count()));
+    throw ConfigError(
+        fmt::format("step core: the state has {} entries, the model needs {}", x0.size(), model_.state_count()));
   }
   if (!std::isfinite(t0)) {
     throw ConfigError(fmt::format("step core: t0_s = {}: must be finite", t0));
@@ -64,6 +64,8 @@ void StepCore::reset(const StateVector& x0, double t0, const Controls& u) {
   reason_ = StopReason::completed;
   message_.clear();
   stop_time_ = t0;
+  data_.clear_expansion();  // a run's steps do not depend on what ran before it
+  model_.expand_about(x_, data_);
   fc_ = model_.calc_flight_condition(t_, x_, u, settings_.detail);
 }
 
@@ -103,6 +105,7 @@ bool StepCore::step(double h, double t_next, const Controls& u) {
   normalize_attitude(x_);
   ++steps_;
   t_ = t_next;
+  model_.expand_about(x_, data_);  // for the next step's stages; the end's flight condition is exact
   fc_ = model_.calc_flight_condition(t_, x_, u, settings_.detail);
   if (fc_.atmosphere.out_of_range) {
     stop_at(StopReason::atmosphere_range, t_, atmosphere_stop_message(fc_.geo.h, t_));
@@ -112,6 +115,7 @@ bool StepCore::step(double h, double t_next, const Controls& u) {
     const auto state_at = [&](double tau, StateVector& out) {
       out = x_prev_;
       double tt = t_prev;
+      model_.expand_about(out, data_);
       rk4_step(f, tt, out, tau - t_prev, ws_);
       normalize_attitude(out);
     };

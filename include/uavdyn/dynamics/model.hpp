@@ -14,7 +14,9 @@
 #include "uavdyn/dynamics/rigid_body.hpp"
 #include "uavdyn/dynamics/state.hpp"
 #include "uavdyn/dynamics/turbulence_block.hpp"
+#include "uavdyn/env/atmosphere_expansion.hpp"
 #include "uavdyn/forces/force_component.hpp"
+#include "uavdyn/frames/geodetic_expansion.hpp"
 #include "uavdyn/frames/ned.hpp"
 #include "uavdyn/vocabulary/controls.hpp"
 #include "uavdyn/vocabulary/flight_condition.hpp"
@@ -36,19 +38,30 @@ enum class FlightConditionDetail {
 
 /// Scratch of the derivative evaluation, made by the model (Model::make_data): the flight
 /// condition that each evaluation writes in place, so that none constructs and default-initializes
-/// a new one. Every evaluation writes every field, so nothing needs resetting between steps, and
-/// one may serve any model. One per integration (not shared between threads).
+/// a new one, and the step's expansion (Model::expand_about). Every evaluation writes every field,
+/// so nothing needs resetting between steps, and one may serve any model until expand_about binds
+/// it to one. One per integration (not shared between threads).
 class DerivativeData {
  public:
   /// The flight condition of the last evaluation (at its stage's t and x, not the step's end), at
   /// the model's derivative detail (FlightConditionDetail::rigid_body or dynamics; the fields that
   /// the detail leaves out are at their defaults).
   const FlightCondition& flight_condition() const { return fc_; }
+  /// Ends Model::expand_about's expansion: the next evaluations are exact again.
+  void clear_expansion() {
+    expanded_ = false;
+    geodetic_.clear();
+    atmosphere_.clear();
+  }
 
  private:
   friend class Model;
   DerivativeData() = default;
   FlightCondition fc_;
+  bool expanded_ = false;  // expand_about's position: p_
+  Vec3 p_ = Vec3::Zero();
+  GeodeticExpansion geodetic_;
+  AtmosphereExpansion atmosphere_;
 };
 
 /// A flight model: a rigid vehicle with its force components and state blocks, in an environment.
@@ -90,9 +103,11 @@ class Model {
   const std::vector<const StateBlock*>& blocks() const { return blocks_; }
 
   /// Derived quantities at (t, x) with commands u: position, attitude, atmosphere, wind triangle,
-  /// gravity, effective deflections.
+  /// gravity, effective deflections. With `expansion` (expand_about's), its series where they
+  /// apply; at the expansion's own point that is the exact flight condition, bit for bit.
   FlightCondition calc_flight_condition(double t, const StateVector& x, const Controls& u,
-                                        FlightConditionDetail detail = FlightConditionDetail::full) const;
+                                        FlightConditionDetail detail = FlightConditionDetail::full,
+                                        const DerivativeData* expansion = nullptr) const;
   /// The same with zero commands (for models whose force components ignore the controls).
   FlightCondition calc_flight_condition(double t, const StateVector& x,
                                         FlightConditionDetail detail = FlightConditionDetail::full) const {
@@ -116,6 +131,22 @@ class Model {
   ///        condition per evaluation; null: scratch on the stack.
   void calc_derivative(double t, const StateVector& x, const Controls& u, const StepInputs& in, StateVector& xdot,
                        DerivativeData* data = nullptr) const;
+
+  /// Keeps the flight condition of the next calc_derivative calls with `data` expanded about a
+  /// point near x's position (docs/models.md, "The step's expansion of the geodetic position and
+  /// the atmosphere"): the point of the last call while x's position is within kReexpandDistance of
+  /// it, otherwise x's position itself. A stage within 16 m of that point takes its geodetic
+  /// position (over the ellipsoidal Earth) and its US 1976 atmosphere from their series about it,
+  /// to the rounding of the exact conversions (GeodeticExpansion, AtmosphereExpansion); farther
+  /// stages, and points where a series is not used, are exact; at the point itself the
+  /// evaluation is exact, bit for bit. Until DerivativeData::clear_expansion, `data` serves this
+  /// model only. The stepping core calls it at its reset (after clear_expansion, so that a run's
+  /// steps are the same whatever ran before it) and at the end of each step; the flight condition
+  /// it keeps at the end of a step (for the controllers, the logs and the stop rules) is exact.
+  void expand_about(const StateVector& x, DerivativeData& data) const;
+  /// How far x's position may move from the expansion's point before expand_about moves the point
+  /// (m): half the series' 16 m, so that the stages of an RK4 step that moves up to 8 m stay in it.
+  static constexpr double kReexpandDistance = 0.5 * GeodeticExpansion::kRadius;
 
   /// Sets `in` to the inputs that a fixed step with the turbulence noise `noise` holds, starting at
   /// the flight condition fc (at least FlightConditionDetail::dynamics): the noise and the filters'
@@ -149,7 +180,7 @@ class Model {
   std::unique_ptr<GustBlock> gusts_;             // null without discrete gusts
   std::vector<std::unique_ptr<ForceComponent>> components_;
   std::vector<std::unique_ptr<StateBlock>> extra_blocks_;
-  std::vector<const StateBlock*> blocks_;       // all, in layout order
+  std::vector<const StateBlock*> blocks_;  // all, in layout order
   // Those with states whose rates follow the forces, in layout order (all but the actuators and
   // the turbulence, which fill_flight_condition evaluates with their rates).
   std::vector<const StateBlock*> rate_blocks_;
@@ -160,8 +191,11 @@ class Model {
   /// the flight condition reads, the actuators and the turbulence filters, which share the mixed
   /// commands and the filter outputs with the deflections and the gust; both null for the flight
   /// condition alone.
+  /// With `expansion`, the geodetic position and the atmosphere come from its series where they
+  /// apply (expand_about).
   void fill_flight_condition(double t, const StateVector& x, const Controls& u, FlightConditionDetail detail,
-                             FlightCondition& fc, const StepInputs* in, StateVector* xdot) const;
+                             FlightCondition& fc, const StepInputs* in, StateVector* xdot,
+                             const DerivativeData* expansion = nullptr) const;
 
   // Flat-Earth mapping of north/east to latitude/longitude at No (docs/models.md), and its inverse.
   double north_per_lat_ = 1.0;
