@@ -109,9 +109,9 @@ std::vector<std::string> Model::state_names() const {
 }
 
 FlightCondition Model::calc_flight_condition(double t, const StateVector& x, const Controls& u,
-                                             FlightConditionDetail detail, const DerivativeData* expansion) const {
+                                             FlightConditionDetail detail) const {
   FlightCondition fc;
-  fill_flight_condition(t, x, u, detail, fc, nullptr, nullptr, expansion);
+  fill_flight_condition(t, x, u, detail, fc, nullptr, nullptr);
   return fc;
 }
 

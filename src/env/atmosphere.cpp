@@ -18,8 +18,8 @@ constexpr std::array<double, kUs1976LayerCount> kLapse = {-0.0065, 0.0,     0.00
                                                           0.0,     -0.0028, -0.002, 0.0};
 
 // US 1976 Table 8: M/M0 from 80 km to 86 km geometric, every 0.5 km.
-constexpr double kMolarTableStart = 80000.0;  // m
-constexpr double kMolarTableStep = 500.0;     // m
+constexpr double kMolarTableStart = kUs1976UnitMolarMassTop;  // m
+constexpr double kMolarTableStep = 500.0;                     // m
 constexpr std::array<double, 13> kMolarMassRatio = {1.000000, 0.999996, 0.999989, 0.999971, 0.999941,
                                                     0.999909, 0.999870, 0.999829, 0.999786, 0.999741,
                                                     0.999694, 0.999641, 0.999579};
@@ -127,12 +127,7 @@ AtmosphereState Us1976Atmosphere::calc(double z) const {
     z = z < kUs1976MinAltitude ? kUs1976MinAltitude : kUs1976MaxAltitude;
   }
   const double H = calc_geopotential_altitude(z);
-  // The layer: the highest with H_b <= H, searched from the ground up (most flights end at the
-  // first comparison).
-  int b = 0;
-  while (b < kLastLayer && H >= layers_[b + 1].base_geopotential_altitude) {
-    ++b;
-  }
+  const int b = layer_of(H);
   const Us1976Layer& l = layers_[b];
   const double dH = H - l.base_geopotential_altitude;
   double Tm_std = l.base_temperature;

@@ -6,12 +6,6 @@ namespace uavdyn {
 
 namespace {
 
-// M / M0 is exactly 1 up to here (calc_us1976_molar_mass_ratio).
-constexpr double kUnitMolarMassTop = 80000.0;
-
-// The same constant g0 M0 / R* as Us1976Atmosphere's (K/m').
-constexpr double kG0OverR = kUs1976G0 / kUs1976R;
-
 // 1 / n for the series' recurrences (a product, not a division, in each step's expansion).
 constexpr std::array<double, AtmosphereExpansion::kDegree + 1> kInverse = {0.0,       1.0,       1.0 / 2.0, 1.0 / 3.0,
                                                                            1.0 / 4.0, 1.0 / 5.0, 1.0 / 6.0};
@@ -30,15 +24,11 @@ double horner(const std::array<double, N>& c, double x) {
 bool AtmosphereExpansion::reset(const AtmosphereModel& model, double z0) {
   usable_ = false;
   const auto* us = std::get_if<Us1976Atmosphere>(&model.model());
-  if (us == nullptr || !(z0 - kRadius >= kUs1976MinAltitude && z0 + kRadius <= kUnitMolarMassTop)) {
+  if (us == nullptr || !(z0 - kRadius >= kUs1976MinAltitude && z0 + kRadius <= kUs1976UnitMolarMassTop)) {
     return false;
   }
   const auto& layers = us->layers();
-  const double H0 = calc_geopotential_altitude(z0);
-  int b = 0;  // the layer of calc: the highest with H_b <= H
-  while (b < kUs1976LayerCount - 2 && H0 >= layers[b + 1].base_geopotential_altitude) {
-    ++b;
-  }
+  const int b = us->layer_of(calc_geopotential_altitude(z0));
   const bool above_base = b == 0 || calc_geopotential_altitude(z0 - kRadius) >= layers[b].base_geopotential_altitude;
   const bool below_top = calc_geopotential_altitude(z0 + kRadius) < layers[b + 1].base_geopotential_altitude;
   if (!(above_base && below_top)) {
@@ -58,13 +48,13 @@ bool AtmosphereExpansion::reset(const AtmosphereModel& model, double z0) {
   // exp(-k dH), k = g0 / (R T_M,b).
   pressure_[0] = 1.0;
   if (lapse_ != 0.0) {
-    const double alpha = -kG0OverR / lapse_;
+    const double alpha = -us->exponent(b);
     const double x_per_dH = lapse_ / tm_std0;
     for (int n = 1; n <= kDegree; ++n) {
       pressure_[n] = pressure_[n - 1] * (alpha - (n - 1)) * kInverse[n] * x_per_dH;
     }
   } else {
-    const double k = kG0OverR / l.base_temperature;
+    const double k = us->exponent(b);
     for (int n = 1; n <= kDegree; ++n) {
       pressure_[n] = pressure_[n - 1] * -k * kInverse[n];
     }

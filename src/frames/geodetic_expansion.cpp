@@ -12,7 +12,7 @@ bool GeodeticExpansion::reset(const Vec3& p0_EoP_E, const Ellipsoid& ell) {
   const double p0 = std::sqrt(p0_.x() * p0_.x() + p0_.y() * p0_.y());
   const double e2 = ell.e2();
   const double w2 = 1.0 - e2 * trig0_.s_lat * trig0_.s_lat;
-  const double m = ell.a * (1.0 - e2) / (w2 * std::sqrt(w2));  // meridian radius of curvature
+  const double m = calc_meridian_radius(geo0_.lat, ell);
   usable_ = std::isfinite(geo0_.h) && p0 >= kMinAxisDistance && geo0_.h >= kMinHeight;
   if (!usable_) {
     return false;

@@ -103,11 +103,9 @@ class Model {
   const std::vector<const StateBlock*>& blocks() const { return blocks_; }
 
   /// Derived quantities at (t, x) with commands u: position, attitude, atmosphere, wind triangle,
-  /// gravity, effective deflections. With `expansion` (expand_about's), its series where they
-  /// apply; at the expansion's own point that is the exact flight condition, bit for bit.
+  /// gravity, effective deflections.
   FlightCondition calc_flight_condition(double t, const StateVector& x, const Controls& u,
-                                        FlightConditionDetail detail = FlightConditionDetail::full,
-                                        const DerivativeData* expansion = nullptr) const;
+                                        FlightConditionDetail detail = FlightConditionDetail::full) const;
   /// The same with zero commands (for models whose force components ignore the controls).
   FlightCondition calc_flight_condition(double t, const StateVector& x,
                                         FlightConditionDetail detail = FlightConditionDetail::full) const {

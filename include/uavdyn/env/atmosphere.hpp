@@ -37,6 +37,9 @@ inline constexpr double kUs1976P0 = 101325.0;
 inline constexpr double kUs1976MinAltitude = -5000.0;
 /// Highest geometric altitude of the model (m): 86 km, geopotential 84852 m'.
 inline constexpr double kUs1976MaxAltitude = 86000.0;
+/// Geometric altitude (m) up to which the mean molar mass M equals M0 (M/M0 = 1, T_M = T): 80 km,
+/// where US 1976 Table 8 begins.
+inline constexpr double kUs1976UnitMolarMassTop = 80000.0;
 
 /// Geopotential altitude H (m') of a geometric altitude z (m): H = r0 z / (r0 + z),
 /// r0 = 6356766 m (US 1976, eq. 18). H < z above sea level: 19 m less at 11 km, 141 m at 30 km.
@@ -148,6 +151,19 @@ class Us1976Atmosphere {
   const Us1976Params& params() const { return params_; }
   /// The layer table computed at construction (see calc_us1976_layers).
   const std::array<Us1976Layer, kUs1976LayerCount>& layers() const { return layers_; }
+  /// The layer that calc uses at geopotential altitude H (m'): the highest b with H_b <= H,
+  /// searched from the ground up (most flights end at the first comparison); at most the 71 km'
+  /// layer, which calc goes on with up to 86 km.
+  int layer_of(double H) const {
+    int b = 0;
+    while (b < kUs1976LayerCount - 2 && H >= layers_[b + 1].base_geopotential_altitude) {
+      ++b;
+    }
+    return b;
+  }
+  /// The exponent of layer b's hydrostatic equation: g0 M0 / (R* L_M,b) where L_M,b != 0 (the power
+  /// of T_M,b / T_M), g0 M0 / (R* T_M,b) where it is 0 (the factor of -(H - H_b) in the exp).
+  double exponent(int b) const { return exponent_[static_cast<std::size_t>(b)]; }
 
  private:
   Us1976Params params_;

@@ -41,13 +41,12 @@ class GeodeticExpansion {
   void clear() { usable_ = false; }
   /// True when calc expands about the last reset's point.
   bool usable() const { return usable_; }
-  /// The point of the last reset and its calc_geodetic conversion.
-  const Vec3& origin_E() const { return p0_; }
+  /// The calc_geodetic conversion of the last reset's point.
   const Geodetic& origin() const { return geo0_; }
 
   /// The geodetic position of p_EoP_E and the sines and cosines of its latitude and longitude, as
   /// calc_geodetic(p, ell, trig) gives them to its stated accuracy, when usable() and
-  /// |p - origin_E()| <= kRadius; otherwise false, with geo and trig untouched.
+  /// |p - the last reset's point| <= kRadius; otherwise false, with geo and trig untouched.
   bool calc(const Vec3& p_EoP_E, Geodetic& geo, GeodeticTrig& trig) const;
 
  private:

@@ -3,8 +3,9 @@
 /// The one stepping core of every fixed-step driver: simulate() with RK4, the Stepper that a
 /// Python loop or a learning environment drives, and the drivers to come (the ensemble, the
 /// autopilot loop, the SITL bridge). It owns what a run keeps from step to step: the state and its
-/// time, the seeded turbulence noise, the step's held inputs, the derivative's scratch and the
-/// flight condition at the end of the last step; and it applies the stop rules, each once:
+/// time, the seeded turbulence noise, the step's held inputs, the derivative's scratch (with the
+/// stages' expansion, Model::expand_about) and the flight condition at the end of the last step;
+/// and it applies the stop rules, each once:
 /// - nonfinite: the candidate state of the step has a NaN or an infinity; the state stays at the
 ///   start of the step;
 /// - atmosphere_range: the height left the atmosphere model's valid range;
@@ -107,9 +108,9 @@ class StepCore {
   /// Ends the run by a driver's own rule (interrupted, out of the atmosphere at the start).
   void stop(StopReason reason, std::string message);
 
-  double t() const { return t_; }                ///< time of the current state (s)
-  const StateVector& x() const { return x_; }    ///< current state
-  long steps() const { return steps_; }          ///< steps taken since reset (a ground stop's counts)
+  double t() const { return t_; }              ///< time of the current state (s)
+  const StateVector& x() const { return x_; }  ///< current state
+  long steps() const { return steps_; }        ///< steps taken since reset (a ground stop's counts)
   /// Flight condition of the current state, at the settings' detail, with the controls of the
   /// last step (of reset before the first).
   const FlightCondition& flight_condition() const { return fc_; }

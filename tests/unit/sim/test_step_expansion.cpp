@@ -73,16 +73,18 @@ double worst_relative(const StateVector& a, const StateVector& b) {
 TEST(StepExpansion, TheDerivativeAtItsPointIsTheExactOneBitForBit) {
   const Flight f = make_flight();
   DerivativeData data = f.model.make_data();
+  DerivativeData exact_data = f.model.make_data();
   f.model.expand_about(f.start.state, data);
   StateVector expanded(f.model.state_count());
   StateVector exact(f.model.state_count());
   f.model.calc_derivative(0.0, f.start.state, f.u, StepInputs{}, expanded, &data);
-  f.model.calc_derivative(0.0, f.start.state, f.u, StepInputs{}, exact);
+  f.model.calc_derivative(0.0, f.start.state, f.u, StepInputs{}, exact, &exact_data);
   for (Eigen::Index i = 0; i < exact.size(); ++i) {
     EXPECT_EQ(expanded[i], exact[i]) << i;
   }
-  const FlightCondition a = f.model.calc_flight_condition(0.0, f.start.state, f.u, FlightConditionDetail::full, &data);
-  const FlightCondition b = f.model.calc_flight_condition(0.0, f.start.state, f.u, FlightConditionDetail::full);
+  // The evaluations' flight conditions, held by their scratch.
+  const FlightCondition& a = data.flight_condition();
+  const FlightCondition& b = exact_data.flight_condition();
   EXPECT_EQ(a.geo.lat, b.geo.lat);
   EXPECT_EQ(a.geo.lon, b.geo.lon);
   EXPECT_EQ(a.geo.h, b.geo.h);
