@@ -27,6 +27,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # warning "using serial compilation".
   target_link_options(_uavdyn PRIVATE -flto=auto)
 endif()
+target_link_options(_uavdyn PRIVATE -Wl,--exclude-libs,ALL)
 
 # The pure-Python files, copied next to the module at build time (edit them in python/uavdyn/).
 file(GLOB_RECURSE UAVDYN_PYTHON_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/uavdyn

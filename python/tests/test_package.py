@@ -5,7 +5,12 @@ from __future__ import annotations
 
 import ast
 import inspect
+import shutil
+import subprocess
+import sys
 from pathlib import Path
+
+import pytest
 
 import uavdyn
 from uavdyn import _uavdyn
@@ -14,6 +19,16 @@ from uavdyn import _uavdyn
 def test_the_module_is_the_compiled_extension():
     assert _uavdyn.__name__ == "uavdyn._uavdyn"
     assert Path(_uavdyn.__file__).suffix == ".so"
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux") or shutil.which("nm") is None, reason="needs ELF and nm")
+def test_the_extension_exports_only_its_init_function():
+    # The library inside the module is linked with its symbols hidden (-Wl,--exclude-libs,ALL):
+    # exported, each of its functions could be interposed, and the link-time optimizer could not
+    # inline one into another (the BatchStepper's step was 25 % slower than in C++).
+    out = subprocess.run(["nm", "-D", "--defined-only", _uavdyn.__file__], capture_output=True, text=True, check=True)
+    functions = [line.split()[-1] for line in out.stdout.splitlines() if line.split()[1:2] == ["T"]]
+    assert functions == ["PyInit__uavdyn"]
 
 
 def test_every_public_name_exists_and_has_a_docstring():
