@@ -2,7 +2,8 @@
 # 60 s from wings-level flight at 25 m/s and 300 m, in moderate Dryden turbulence, with a 2 deg
 # elevator doublet at 5 s. Without an autopilot the Aerosonde's unstable spiral mode (published
 # eigenvalue +0.0894 1/s: the bank doubles every 8 s) turns the turbulence's upsets into a
-# descending spiral: expect some 60 deg of bank and 135 m of height lost by 60 s. The start is
+# descending spiral: with seed 2026, 42 deg of bank at most and 45 m of height lost by 60 s (each
+# seed's turbulence gives its own spiral). The start is
 # uavdyn's trim at Va = 25 m/s, straight and level (initial.trim; the controls below are offsets
 # from the trim's commands), in the book's constant density 1.2682 kg/m^3 and gravity 9.81 m/s^2.
 # It is the trim that Beard & McLain's mavsim publishes, corrected for that trim's residual

@@ -120,7 +120,10 @@ UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x,
                                                  const StepInputs* in, StateVector* xdot,
                                                  const DerivativeData* expansion) const {
   const bool rigid_body_only = detail == FlightConditionDetail::rigid_body;
-  if (rigid_body_only) {
+  const bool stepping_only = detail == FlightConditionDetail::stepping;
+  if (stepping_only) {
+    fc.deflections = Deflections{};
+  } else if (rigid_body_only) {
     fc = FlightCondition{};  // what the detail leaves out at its defaults (a bare body: cheap)
     if (xdot != nullptr) {
       controls_->calc_state_derivative(x, u, *xdot);
@@ -206,6 +209,15 @@ UAVDYN_FLATTEN void Model::fill_flight_condition(double t, const StateVector& x,
     fc.v_AB_B -= R_NB.transpose() * v_NA_N;
   }
   fc.mean_airspeed = fc.v_AB_B.norm();
+  if (stepping_only) {
+    fc.w_AB_B.setZero();
+    fc.v_AB_B.setZero();
+    fc.gust = Gust{};
+    fc.air = AirData{};
+    fc.qbar = 0.0;
+    fc.mach = 0.0;
+    return;
+  }
   if (turbulence_) {
     fc.gust = xdot != nullptr ? turbulence_->calc_gust_and_rates(fc, x, *in, *xdot) : turbulence_->calc_gust(x);
     fc.v_AB_B -= fc.gust.v_B;

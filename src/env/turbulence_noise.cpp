@@ -12,13 +12,14 @@ std::uint64_t calc_run_seed(std::uint64_t base_seed, std::uint64_t run_index) {
   return splitmix64(base_seed + run_index * kSplitMixGamma);
 }
 
-TurbulenceNoise::TurbulenceNoise(std::uint64_t seed) : seed_(seed), engine_(seed) {}
+TurbulenceNoise::TurbulenceNoise(std::uint64_t seed)
+    : seed_(seed), stream_(calc_run_seed(seed ^ kTurbulenceSeedSalt, 0)) {}
 
 std::array<double, 6> TurbulenceNoise::draw(double h) {
   const double scale = 1.0 / std::sqrt(h);
   std::array<double, 6> n{};
   for (double& v : n) {
-    v = normal_(engine_) * scale;
+    v = stream_.normal() * scale;
   }
   return n;
 }

@@ -23,7 +23,6 @@ std::uint64_t calc_sensor_stream_seed(std::uint64_t seed, std::uint64_t index) {
 }  // namespace sensors_detail
 
 using sensors_detail::PressureAltitude;
-using sensors_detail::SensorNoise;
 
 namespace {
 
@@ -80,13 +79,13 @@ class SampleClock {
 
 /// A three-axis sensor's error state: its noise stream, its random-walk bias and its clock.
 struct TriaxialChannel {
-  SensorNoise noise;
+  NormalStream noise;
   SampleClock clock;
   Vec3 walk = Vec3::Zero();
   double t_last = 0.0;
 
   void reset(std::uint64_t seed, double t0, double rate_hz) {
-    noise = SensorNoise(seed);
+    noise = NormalStream(seed);
     clock.reset(t0, rate_hz);
     walk.setZero();
     t_last = t0;
@@ -116,13 +115,13 @@ struct TriaxialChannel {
 
 /// A one-value sensor's error state.
 struct ScalarChannel {
-  SensorNoise noise;
+  NormalStream noise;
   SampleClock clock;
   double walk = 0.0;
   double t_last = 0.0;
 
   void reset(std::uint64_t seed, double t0, double rate_hz) {
-    noise = SensorNoise(seed);
+    noise = NormalStream(seed);
     clock.reset(t0, rate_hz);
     walk = 0.0;
     t_last = t0;
@@ -175,7 +174,7 @@ struct SensorSuite::Impl {
   ScalarChannel baro;
   ScalarChannel pitot;
 
-  SensorNoise gps_noise;
+  NormalStream gps_noise;
   SampleClock gps_clock;
   Vec3 gps_error = Vec3::Zero();  // Gauss-Markov position error, NED (m)
   double gps_t_last = 0.0;
@@ -317,7 +316,7 @@ void SensorSuite::reset(std::uint64_t seed, const SensorTruth& truth0) {
   s.mag.reset(calc_sensor_stream_seed(seed, kMag), t0, p.magnetometer.rate_hz);
   s.baro.reset(calc_sensor_stream_seed(seed, kBaro), t0, p.baro.rate_hz);
   s.pitot.reset(calc_sensor_stream_seed(seed, kPitot), t0, p.pitot.rate_hz);
-  s.gps_noise = SensorNoise(calc_sensor_stream_seed(seed, kGps));
+  s.gps_noise = NormalStream(calc_sensor_stream_seed(seed, kGps));
   s.gps_clock.reset(t0, p.gps.rate_hz);
   s.gps_error.setZero();
   s.gps_t_last = t0;

@@ -54,7 +54,7 @@ class RunMonitor {
       stop(StopReason::nonfinite, t, nonfinite_stop_message(model_, x, t));
       return false;
     }
-    const FlightCondition fc = model_.calc_flight_condition(t, x, FlightConditionDetail::dynamics);
+    const FlightCondition fc = model_.calc_flight_condition(t, x, FlightConditionDetail::stepping);
     if (fc.atmosphere.out_of_range) {
       stop(StopReason::atmosphere_range, t, atmosphere_stop_message(fc.geo.h, t));
       return false;
@@ -64,7 +64,7 @@ class RunMonitor {
 
   bool below_ground(double t, const StateVector& x) const {
     return s_.stop_at_ground &&
-           model_.calc_flight_condition(t, x, FlightConditionDetail::dynamics).geo.h < s_.ground_height;
+           model_.calc_flight_condition(t, x, FlightConditionDetail::stepping).geo.h < s_.ground_height;
   }
 
   void stop(StopReason reason, double t, std::string message) {
@@ -122,8 +122,9 @@ SimResult run_rk4(const Model& model, const StateVector& x0, const SimSettings& 
   cs.stop_at_ground = s.stop_at_ground;
   cs.ground_height = s.ground_height;
   cs.seed = s.seed;
-  // A controller that reads the state sees the full flight condition at each step's start.
-  cs.detail = reads_state ? FlightConditionDetail::full : FlightConditionDetail::dynamics;
+  // A controller that reads the state sees the full flight condition at each step's start; else
+  // the core computes only what it reads itself (the samples compute their own, in full).
+  cs.detail = reads_state ? FlightConditionDetail::full : FlightConditionDetail::stepping;
   StepCore core(model, cs);
   Controls u = controller.initial_controls();
   core.reset(x0, 0.0, u);

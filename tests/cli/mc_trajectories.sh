@@ -134,9 +134,10 @@ expect_refused 1 "more than the 1.074e+09 bytes a trajectory file may hold" --tr
 head -1 "$TMP/drop.yaml" | grep -q '^vehicle:' || fail "the scenario was overwritten"
 
 # SIGINT mid-ensemble: t.h5 is not written, t.h5.partial says complete = 0 and holds the runs that ended.
-# 200 runs of 120,000 steps (60 s at 0.5 ms): many seconds even in a Release build, so that the
-# signal at 1 s comes mid-ensemble.
-sed -e 's/duration_s: 3,/duration_s: 60,/' -e 's/step_s: 0.01}/step_s: 0.0005}/' -e 's/runs: 4/runs: 200/' \
+# 200 runs of 600,000 steps (60 s at 0.1 ms): about a minute in a Release build, so that the signal,
+# at most 11 s after the start, comes mid-ensemble (at 0.5 ms a step the 200 runs took 11 s in
+# session 15, and the signal came after the end).
+sed -e 's/duration_s: 3,/duration_s: 60,/' -e 's/step_s: 0.01}/step_s: 0.0001}/' -e 's/runs: 4/runs: 200/' \
   -e 's/down_m: -20}/down_m: -20000}/' \
   -e 's/low: -40, high: -30/low: -20000, high: -19000/' "$TMP/drop.yaml" >"$TMP/long.yaml"
 "$UAVDYN" mc "$TMP/long.yaml" -o "$TMP/mc3" --threads 1 --trajectories "$TMP/t3.h5" --trajectory-columns h_m -q \

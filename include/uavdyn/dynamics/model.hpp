@@ -32,6 +32,10 @@ enum class FlightConditionDetail {
   /// deflections, the air and everything after it) stays at its default. calc_derivative uses it
   /// for a model with no force component, turbulence or gust, which reads nothing else.
   rigid_body,
+  /// what the stepping core reads between steps (the turbulence's coefficients, the stop rules):
+  /// the fields of `dynamics` up to the mean airspeed; the deflections, the gust, v_AB_B, w_AB_B,
+  /// the air data, qbar and mach stay at their defaults.
+  stepping,
   dynamics,  ///< what the force models and the equations need
   full,      ///< also p_NoBo_N, v_NB_N, w_NB_B and local_gravity for the logs
 };

@@ -4,7 +4,8 @@
 
 #include <array>
 #include <cstdint>
-#include <random>
+
+#include "uavdyn/core/normal_stream.hpp"
 
 namespace uavdyn {
 
@@ -19,14 +20,18 @@ namespace uavdyn {
 /// nothing else, so a run reproduces whatever other runs exist.
 std::uint64_t calc_run_seed(std::uint64_t base_seed, std::uint64_t run_index);
 
-/// White-noise source of one run: std::mt19937_64 seeded explicitly, std::normal_distribution.
-/// Owned by the caller (one per run); not thread-safe, not shared.
-/// Reproducibility: the same seed gives the same samples bit for bit with the same standard library
-/// (mt19937_64 is fully specified by the C++ standard; normal_distribution is the library's,
-/// libstdc++ uses the Marsaglia polar method).
+/// Salt that sets the turbulence's stream apart from the sensors' (sensors_detail::kSensorSeedSalt,
+/// "sensors"): the ASCII bytes of "turbulnc".
+inline constexpr std::uint64_t kTurbulenceSeedSalt = 0x74757262756c6e63ULL;
+
+/// White-noise source of one run: a NormalStream (core/normal_stream.hpp: SplitMix64 words, the
+/// 256-layer ziggurat) started at calc_run_seed(seed ^ kTurbulenceSeedSalt, 0). Owned by the caller
+/// (one per run); not thread-safe, not shared. Reproducibility: the same seed gives the same
+/// samples bit for bit on any platform with the same libm (integer arithmetic throughout; exp and
+/// log only in the ziggurat's table and its 1.5 % of slow draws).
 class TurbulenceNoise {
  public:
-  /// A stream seeded with `seed` (the engine is constructed as std::mt19937_64(seed)).
+  /// A stream seeded with `seed`.
   explicit TurbulenceNoise(std::uint64_t seed);
 
   /// Six independent N(0, 1/h) samples: the unit-intensity white noise held over a step of length
@@ -38,8 +43,7 @@ class TurbulenceNoise {
 
  private:
   std::uint64_t seed_;
-  std::mt19937_64 engine_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
+  NormalStream stream_;
 };
 
 }  // namespace uavdyn

@@ -83,8 +83,9 @@ struct StepCoreSettings {
   bool stop_at_ground = true;  ///< stop when h < ground_height
   double ground_height = 0.0;  ///< height above the ellipsoid that ends the run (m)
   std::uint64_t seed = 1;      ///< seed of the turbulence noise
-  /// Detail of the flight condition at the end of each step: dynamics for the stop checks alone,
-  /// full where the driver reports it (the Stepper).
+  /// Detail of the flight condition at the end of each step: stepping where only the core reads
+  /// it (the turbulence's coefficients and the stop checks: simulate without a state-reading
+  /// controller), full where the driver reports it (the Stepper).
   FlightConditionDetail detail = FlightConditionDetail::dynamics;
 };
 

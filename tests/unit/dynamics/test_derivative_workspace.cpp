@@ -133,5 +133,40 @@ TEST(DerivativeData, ReusedForAnyModelGivesTheFreshEvaluation) {
   }
 }
 
+// The stepping detail (what the stepping core reads between steps: the geodetic position, the
+// atmosphere, the mean airspeed) equals the dynamics detail bit for bit but for the fields it leaves
+// at their defaults (the deflections, the gust, v_AB_B, w_AB_B, the air data, qbar and mach),
+// whatever the Earth, wind, turbulence and gusts.
+TEST(DerivativeData, TheSteppingDetailIsTheDynamicsDetailUpToTheMeanAirspeed) {
+  const std::vector<std::pair<std::string, Variant>> variants = {
+      {"flat, wind, turbulence and a gust", {EarthKind::flat, true, true, true, true}},
+      {"flat, calm", {EarthKind::flat, false, false, false, true}},
+      {"ellipsoidal, wind and turbulence", {EarthKind::ellipsoidal, true, true, false, true}},
+      {"ellipsoidal bare body", {EarthKind::ellipsoidal, false, false, false, false}},
+  };
+  Controls u;
+  u.elevator = -0.05;
+  u.throttle = 0.6;
+  for (const auto& [name, variant] : variants) {
+    const Model m = make_model(variant);
+    const StateVector x = make_state(m);
+    const FlightCondition dynamics = m.calc_flight_condition(0.25, x, u, FlightConditionDetail::dynamics);
+    const FlightCondition step = m.calc_flight_condition(0.25, x, u, FlightConditionDetail::stepping);
+    FlightCondition expected = dynamics;  // with the fields the detail leaves out at their defaults
+    const FlightCondition defaults;
+    expected.deflections = defaults.deflections;
+    expected.gust = defaults.gust;
+    expected.v_AB_B = defaults.v_AB_B;
+    expected.w_AB_B = defaults.w_AB_B;
+    expected.air = defaults.air;
+    expected.qbar = defaults.qbar;
+    expected.mach = defaults.mach;
+    EXPECT_EQ(numbers(step), numbers(expected)) << name;
+    EXPECT_GT(dynamics.mean_airspeed, 20.0) << name;  // a flight condition with something in it
+    EXPECT_GT(dynamics.atmosphere.density, 1.0) << name;
+    EXPECT_NE(dynamics.air.alpha, 0.0) << name;
+  }
+}
+
 }  // namespace
 }  // namespace uavdyn

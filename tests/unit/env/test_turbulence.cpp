@@ -27,6 +27,7 @@
 
 #include "allocation_counter.hpp"
 #include "uavdyn/core/error.hpp"
+#include "uavdyn/core/normal_stream.hpp"
 #include "uavdyn/env/turbulence.hpp"
 
 namespace uavdyn {
@@ -898,6 +899,27 @@ TEST(TurbulenceNoise, SameSeedSameSamplesBitForBit) {
   const RunResult r2 = simulate(model, 25.0, 50.0, 0.02, 20000, 0, 7, true);
   ASSERT_EQ(r1.u.size(), r2.u.size());
   EXPECT_EQ(std::memcmp(r1.u.data(), r2.u.data(), r1.u.size() * sizeof(double)), 0);
+}
+
+// The stream is the one docs/models.md names: the NormalStream started at calc_run_seed(seed XOR
+// "turbulnc", 0), each draw scaled by 1/sqrt(h); its words are SplitMix64's, whose first output
+// from state 0 is the published 0xE220A8397B1DCDAF (checked above through calc_run_seed).
+TEST(TurbulenceNoise, IsTheDocumentedNormalStream) {
+  EXPECT_EQ(kTurbulenceSeedSalt, 0x74757262756c6e63ULL);  // "turbulnc" in ASCII
+  const char salt[] = "turbulnc";
+  std::uint64_t ascii = 0;
+  for (int i = 0; i < 8; ++i) ascii = (ascii << 8) | static_cast<unsigned char>(salt[i]);
+  EXPECT_EQ(ascii, kTurbulenceSeedSalt);
+  const std::uint64_t seed = 2026;
+  TurbulenceNoise noise(seed);
+  NormalStream stream(calc_run_seed(seed ^ kTurbulenceSeedSalt, 0));
+  const double h = 0.01;
+  for (int i = 0; i < 1000; ++i) {
+    const std::array<double, 6> x = noise.draw(h);
+    for (double v : x) {
+      ASSERT_EQ(v, stream.normal() * (1.0 / std::sqrt(h))) << "draw " << i;
+    }
+  }
 }
 
 TEST(TurbulenceNoise, VarianceAndIndependence) {

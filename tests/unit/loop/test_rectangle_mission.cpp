@@ -32,6 +32,13 @@ constexpr double kCapture = 2.0 * kV * kTauPath;  // 360 m
 constexpr double kModelFactor = 1.5;
 constexpr double kGaussianPeak = 4.0;
 
+/// The fewest samples a leg's line can have after the capture distance: the shortest window is leg
+/// 1's (800 m), from R + 360 m to the next fillet's start R before its end (140 m), logged at 10 Hz
+/// (mission_scenarios.hpp) at a groundspeed of at most Va + 4 sigma_u (sigma_u = 2.13 m/s, moderate
+/// at 100 m; the longitudinal gust, of scale L_u = 263 m, is nearly constant over the window):
+/// floor(10 * 140 / 33.5) = 41. (At 25 m/s it is 56; the figures print each window's groundspeed.)
+constexpr int kMinSamplesAfterCapture = 41;
+
 /// Predicted sigma of the cross-track error in moderate turbulence (see the file's comment).
 double predicted_cross_track_sigma(double omega_chi, double zeta_chi) {
   const test::DrydenScales s = test::mil_f_8785c_low_altitude(100.0, 30.0 * 0.514444);
@@ -53,6 +60,7 @@ const std::vector<Leg> kLegs = {
 struct LegFigures {
   double max_abs_after_capture = 0.0;
   double sum_roll2 = 0.0;  ///< of the bank angle (deg^2), after the capture
+  double sum_groundspeed = 0.0;  ///< (m/s), after the capture
   int samples_after_capture = 0;
 };
 
@@ -67,7 +75,8 @@ struct MissionFigures {
 MissionFigures analyse(const test::FlownLog& log) {
   MissionFigures f;
   const auto leg = log.column("leg"), seg = log.column("segment"), n = log.column("north_m"), e = log.column("east_m"),
-             t = log.column("time_s"), roll = log.column("roll_deg");
+             t = log.column("time_s"), roll = log.column("roll_deg"), vn = log.column("v_north_mps"),
+             ve = log.column("v_east_mps");
   int last = -1;
   for (std::size_t i = 0; i < leg.size(); ++i) {
     const int l = static_cast<int>(leg[i]);
@@ -88,6 +97,7 @@ MissionFigures analyse(const test::FlownLog& log) {
         lf.max_abs_after_capture = std::max(lf.max_abs_after_capture, std::abs(cross));
         ++lf.samples_after_capture;
         lf.sum_roll2 += roll[i] * roll[i];
+        lf.sum_groundspeed += std::hypot(vn[i], ve[i]);
       }
     }
     if (l == 4 && t[i] >= t.back() - 60.0) {
@@ -105,14 +115,17 @@ void expect_flies_rectangle(const MissionFigures& f, double cross_band, double r
   EXPECT_EQ(f.final_leg, 4) << what;      // loitering at the last waypoint
   EXPECT_EQ(f.final_segment, 1) << what;  // on its orbit
   for (std::size_t l = 0; l < 4; ++l) {
-    EXPECT_GT(f.legs[l].samples_after_capture, 50) << what << " leg " << l;
+    EXPECT_GE(f.legs[l].samples_after_capture, kMinSamplesAfterCapture) << what << " leg " << l;
     EXPECT_LE(f.legs[l].max_abs_after_capture, cross_band) << what << " leg " << l;
     // No limit cycle on the lines: one at the bank limit (45 deg) has an rms bank near 45 / sqrt(2)
     // = 32 deg; turbulence alone (roll gusts against the 20 rad/s roll loop) a few degrees.
     const double roll_rms = std::sqrt(f.legs[l].sum_roll2 / std::max(1, f.legs[l].samples_after_capture));
     EXPECT_LE(roll_rms, roll_rms_max) << what << " leg " << l;
-    std::printf("[ figures  ] %s: leg %zu max |cross-track| after %.0f m: %.3f m (band %.2f m), bank rms %.2f deg\n",
-                what, l, kCapture, f.legs[l].max_abs_after_capture, cross_band, roll_rms);
+    const double groundspeed = f.legs[l].sum_groundspeed / std::max(1, f.legs[l].samples_after_capture);
+    std::printf("[ figures  ] %s: leg %zu max |cross-track| after %.0f m: %.3f m (band %.2f m), bank rms %.2f deg, "
+                "%d samples at a mean groundspeed of %.2f m/s\n",
+                what, l, kCapture, f.legs[l].max_abs_after_capture, cross_band, roll_rms,
+                f.legs[l].samples_after_capture, groundspeed);
   }
   std::printf("[ figures  ] %s: loiter max |d - rho| over the last 60 s: %.3f m\n", what, f.loiter_max_abs);
 }

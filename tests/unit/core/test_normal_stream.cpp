@@ -1,5 +1,5 @@
-// The sensors' N(0, 1) generator (src/sensors/internal/sensor_noise.hpp, the 256-layer ziggurat)
-// against the normal distribution itself: its moments, its CDF at points in the fast layers, the
+// The N(0, 1) stream of the turbulence and the sensors (uavdyn/core/normal_stream.hpp, the 256-layer
+// ziggurat) against the normal distribution itself: its moments, its CDF at points in the fast layers, the
 // wedges and the tail (Phi(z) = erfc(-z / sqrt 2) / 2), a chi-square over 92 cells, the table's
 // closure, and its determinism. n = 2^22 draws from one stream; each bound is stated per check,
 // at about 5 standard deviations of the estimator, and the seeds are fixed.
@@ -11,10 +11,9 @@
 #include <numbers>
 #include <vector>
 
-#include "sensor_test_support.hpp"
-#include "sensors/internal/sensor_noise.hpp"
+#include "uavdyn/core/normal_stream.hpp"
 
-namespace uavdyn::sensors_detail {
+namespace uavdyn {
 namespace {
 
 constexpr int kDraws = 1 << 22;
@@ -22,7 +21,7 @@ constexpr int kDraws = 1 << 22;
 double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
 std::vector<double> draws(std::uint64_t seed, int n) {
-  SensorNoise noise(seed);
+  NormalStream noise(seed);
   std::vector<double> out(static_cast<std::size_t>(n));
   for (double& x : out) {
     x = noise.normal();
@@ -32,7 +31,7 @@ std::vector<double> draws(std::uint64_t seed, int n) {
 
 // The table closes: the top layer, of width x[255] and height 1 - f[255], has the area v of the
 // others (r to double precision), and each layer's f is exp(-x^2 / 2) of its edge.
-TEST(SensorNoiseGenerator, TheZigguratLayersHaveEqualAreas) {
+TEST(NormalStream, TheZigguratLayersHaveEqualAreas) {
   const ZigguratTable& t = ziggurat_table();
   const double r = kZigguratR;
   const double v = r * std::exp(-0.5 * r * r) + std::sqrt(std::numbers::pi / 2.0) * std::erfc(r / std::sqrt(2.0));
@@ -50,7 +49,7 @@ TEST(SensorNoiseGenerator, TheZigguratLayersHaveEqualAreas) {
 
 // Moments of n draws: the mean has deviation 1/sqrt(n), the second moment sqrt(2/n), the third
 // sqrt(15/n), the fourth sqrt((105 - 9)/n) (the normal's moments 1, 3, 15, 105).
-TEST(SensorNoiseGenerator, HasTheNormalMoments) {
+TEST(NormalStream, HasTheNormalMoments) {
   const std::vector<double> x = draws(2024, kDraws);
   double m1 = 0.0, m2 = 0.0, m3 = 0.0, m4 = 0.0;
   for (double v : x) {
@@ -69,7 +68,7 @@ TEST(SensorNoiseGenerator, HasTheNormalMoments) {
 // The empirical CDF at z against Phi(z), deviation sqrt(p (1 - p) / n), bound 5 deviations: on a
 // grid through the layers and the wedges, and in the tail beyond r = 3.654 on both sides (where
 // P(x > 4) = 3.2e-5 is 133 draws, deviation 8.7 %).
-TEST(SensorNoiseGenerator, FollowsTheNormalCdfInTheLayersAndTheTail) {
+TEST(NormalStream, FollowsTheNormalCdfInTheLayersAndTheTail) {
   std::vector<double> x = draws(77, kDraws);
   std::sort(x.begin(), x.end());
   const double n = kDraws;
@@ -96,7 +95,7 @@ TEST(SensorNoiseGenerator, FollowsTheNormalCdfInTheLayersAndTheTail) {
 // [4.5, inf): 92 cells, 91 degrees of freedom. Bound 172 = mean + 6 standard deviations (91 +
 // 6 sqrt(182)), P(chi2_91 > 172) about 1e-6 (Wilson-Hilferty). A generator that accepted the
 // whole wedges (the ziggurat's overhang, about 1 % of the draws) exceeds it many times over.
-TEST(SensorNoiseGenerator, PassesAChiSquareTestOnFineCells) {
+TEST(NormalStream, PassesAChiSquareTestOnFineCells) {
   const std::vector<double> x = draws(31337, kDraws);
   constexpr int kInner = 90;
   std::vector<double> count(kInner + 2, 0.0);
@@ -117,8 +116,9 @@ TEST(SensorNoiseGenerator, PassesAChiSquareTestOnFineCells) {
 }
 
 // Successive draws are uncorrelated (lag-1 sample correlation within 5 / sqrt(n)); the same seed
-// repeats the stream bit for bit, the sensors' stream seeds give different streams.
-TEST(SensorNoiseGenerator, IsDeterministicAndUncorrelated) {
+// repeats the stream bit for bit, and adjacent seeds (states one apart, the closest two seeds can be)
+// give streams that share no draw.
+TEST(NormalStream, IsDeterministicAndUncorrelated) {
   const std::vector<double> a = draws(5, kDraws);
   double s01 = 0.0, s00 = 0.0;
   for (std::size_t i = 0; i + 1 < a.size(); ++i) {
@@ -127,56 +127,13 @@ TEST(SensorNoiseGenerator, IsDeterministicAndUncorrelated) {
   }
   EXPECT_LT(std::abs(s01 / s00), 5.0 / std::sqrt(static_cast<double>(kDraws)));
   EXPECT_EQ(draws(5, 1000), std::vector<double>(a.begin(), a.begin() + 1000));
-  const std::vector<double> g = draws(calc_sensor_stream_seed(5, 1), 1000);
-  const std::vector<double> m = draws(calc_sensor_stream_seed(5, 2), 1000);
+  const std::vector<double> g = draws(6, 1000);
   int equal = 0;
   for (std::size_t i = 0; i < g.size(); ++i) {
-    equal += g[i] == m[i] ? 1 : 0;
+    equal += g[i] == a[i] ? 1 : 0;
   }
   EXPECT_EQ(equal, 0);
 }
 
-// The stream layout of docs/models.md: a term whose parameter is 0 draws nothing. A gyro with
-// white noise only reads sigma times the successive normals of stream 1 (3 per sample, the first
-// sample's at reset); one with a random walk only reads the sum of q sqrt(dt) times them (3 per
-// sample, none at reset). Tolerance 1e-15 relative: the same operations as the suite's up to
-// the order of two exact multiplications by 1.
-TEST(SensorNoiseGenerator, ATermWhoseParameterIsZeroDrawsNothing) {
-  const Model model = test::make_bare_model();
-  SensorSuiteParams p = test::make_perfect_params();
-  test::enable_only(p, false, true, false, false, false, false);
-  const std::uint64_t seed = 9;
-  FlightCondition fc;
-  const double sigma = 0.01;
-  p.gyro.errors.noise = sigma;
-  SensorSuite white(p, model);
-  white.reset(seed, test::make_truth(0.0, fc));
-  SensorNoise n(calc_sensor_stream_seed(seed, 1));
-  for (int i = 1; i <= 50; ++i) {
-    Vec3 expected;
-    for (int k = 0; k < 3; ++k) {  // in order (a constructor's arguments have none)
-      expected[k] = sigma * n.normal();
-    }
-    EXPECT_LT((white.readings().gyro_B_radps - expected).norm(), 1e-15 * expected.norm()) << "sample " << i;
-    white.sample(test::make_truth(i * 0.01, fc));
-  }
-  const double q = 0.1;
-  p.gyro.errors.noise = 0.0;
-  p.gyro.errors.bias_walk = q;
-  SensorSuite walk(p, model);
-  walk.reset(seed, test::make_truth(0.0, fc));
-  EXPECT_EQ(walk.readings().gyro_B_radps, Vec3::Zero());
-  SensorNoise m(calc_sensor_stream_seed(seed, 1));
-  Vec3 expected = Vec3::Zero();
-  for (int i = 1; i <= 50; ++i) {
-    const double step = q * std::sqrt(i * 0.01 - (i - 1) * 0.01);
-    for (int k = 0; k < 3; ++k) {
-      expected[k] += step * m.normal();
-    }
-    walk.sample(test::make_truth(i * 0.01, fc));
-    EXPECT_LT((walk.readings().gyro_B_radps - expected).norm(), 1e-15 * expected.norm()) << "sample " << i;
-  }
-}
-
 }  // namespace
-}  // namespace uavdyn::sensors_detail
+}  // namespace uavdyn

@@ -1,11 +1,11 @@
-// The ziggurat's table and slow paths (src/sensors/internal/sensor_noise.hpp; docs/models.md,
+// The ziggurat's table and slow paths (uavdyn/core/normal_stream.hpp; docs/models.md,
 // "Sensors").
-#include "sensors/internal/sensor_noise.hpp"
+#include "uavdyn/core/normal_stream.hpp"
 
 #include <cmath>
 #include <numbers>
 
-namespace uavdyn::sensors_detail {
+namespace uavdyn {
 
 namespace {
 
@@ -39,7 +39,7 @@ const ZigguratTable& ziggurat_table() {
   return table;
 }
 
-double SensorNoise::normal_slow(std::uint64_t w, double x) {
+double NormalStream::normal_slow(std::uint64_t w, double x) {
   const ZigguratTable& t = *table_;
   for (;;) {
     const auto layer = static_cast<unsigned>(w & 0xFFU);
@@ -67,4 +67,4 @@ double SensorNoise::normal_slow(std::uint64_t w, double x) {
   }
 }
 
-}  // namespace uavdyn::sensors_detail
+}  // namespace uavdyn
