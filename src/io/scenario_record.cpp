@@ -6,6 +6,8 @@
 #include <type_traits>
 
 #include "uavdyn/analysis/records.hpp"
+#include "uavdyn/autopilot/autopilot_params.hpp"
+#include "uavdyn/daveml/model.hpp"
 
 namespace uavdyn {
 
@@ -91,6 +93,58 @@ Record initial_record(const Scenario& s) {
   return r;
 }
 
+/// The loop's sections in brief: the autopilot's input, the mission's waypoints (or its command
+/// schedule), whether sensors are modelled; null for a section not given.
+Record loop_record(const FlightLoopConfig& loop) {
+  Record r;
+  if (loop.autopilot) {
+    r.add("autopilot", Record().add("input", to_string(loop.autopilot->input)));
+  } else {
+    r.add("autopilot", RecordNull{});
+  }
+  if (loop.mission) {
+    Record m;
+    m.add("waypoints", static_cast<std::int64_t>(loop.mission->waypoints.size()));
+    m.add("command_schedule", loop.mission->commands.has_value());
+    m.add("airspeed_mps", loop.mission->airspeed);
+    r.add("mission", std::move(m));
+  } else {
+    r.add("mission", RecordNull{});
+  }
+  r.add("sensors", loop.sensors.has_value());
+  return r;
+}
+
+/// A DAVE-ML controller: its file and model, sample period, set inputs and command steps (in the
+/// file's units, as written), the cross-track input and the trim's inputs; null without one.
+RecordValue controller_record(const std::optional<ScenarioController>& controller) {
+  if (!controller) {
+    return RecordNull{};
+  }
+  const DavemlControllerParams& law = controller->law;
+  Record r;
+  r.add("file", law.model ? law.model->document.file : std::string());
+  r.add("model", law.model ? law.model->document.model_name : std::string());
+  r.add("period_s", law.period_s);
+  Record set;
+  for (const auto& [name, value] : law.set) {
+    set.add(name, value);
+  }
+  r.add("set", std::move(set));
+  std::vector<Record> commands;
+  for (const DavemlCommandStep& c : law.commands) {
+    commands.push_back(Record().add("t_s", c.t_s).add("variable", c.variable).add("value", c.value).add("change", c.change));
+  }
+  r.add("commands", std::move(commands));
+  r.add("track_input", law.track_input.empty() ? RecordValue(RecordNull{}) : RecordValue(law.track_input));
+  if (controller->trim) {
+    r.add("trim", Record().add("inputs", std::vector<std::string>{controller->trim->input_a, controller->trim->input_b}));
+  } else {
+    r.add("trim", RecordNull{});
+  }
+  return r;
+}
+
 }  // namespace
 
 Record to_record(const Scenario& s) {
@@ -132,6 +186,8 @@ Record to_record(const Scenario& s) {
   r.add("gusts", static_cast<std::int64_t>(s.gusts.size()));
   r.add("initial", initial_record(s));
   r.add("simulation", std::move(simulation));
+  r.add("loop", loop_record(s.loop));
+  r.add("controller", controller_record(s.controller));
   r.add("output", std::move(output));
   return r;
 }

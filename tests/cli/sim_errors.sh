@@ -79,7 +79,25 @@ t = j['initial']['trim']
 assert list(j)[:3] == ['file', 'vehicle', 'earth'], list(j)
 assert t['h_m'] == 300 and t['yaw_rad'] == 0 and t['radius_m'] is None and t['held']['airspeed_mps'] == 25, t
 assert j['turbulence'] is True and j['simulation']['integrator'] in ('rk4', 'dp45'), j
+assert j['loop'] == {'autopilot': None, 'mission': None, 'sensors': False} and j['controller'] is None, j
 " "$TMP/settings.json" || { cat "$TMP/settings.json" >&2; fail "settings json"; }
+# The loop's sections and a DAVE-ML controller, as the files write them.
+run_cmd "$TMP/mission.json" "$TMP/err.txt" "$UAVDYN" sim "$SRC/examples/aerosonde/waypoint_mission.yaml" --settings-json
+expect_rc 0 "settings json, mission"
+run_cmd "$TMP/f16.json" "$TMP/err.txt" "$UAVDYN" sim "$SRC/examples/nesc/atmos_13p1_f16_altitude_change.yaml" \
+  --settings-json
+expect_rc 0 "settings json, controller"
+/usr/bin/python3 -c "
+import json, sys
+m = json.load(open(sys.argv[1]))['loop']
+assert m['autopilot'] == {'input': 'truth'} and m['sensors'] is True, m
+assert m['mission'] == {'waypoints': 5, 'command_schedule': False, 'airspeed_mps': 25}, m
+c = json.load(open(sys.argv[2]))['controller']
+assert c['file'].endswith('vehicles/F16_S119/F16_control.dml') and c['period_s'] == 0, c
+assert c['set']['altitudeMslCommand'] == 10013 and c['set']['autopilotOn_disc'] == 1 and len(c['set']) == 10, c
+assert c['commands'] == [{'t_s': 5, 'variable': 'altitudeMslCommand', 'value': 10113, 'change': False}], c
+assert c['trim'] == {'inputs': ['trimmedPilotControl_throttle', 'trimmedPilotControl_long']}, c
+" "$TMP/mission.json" "$TMP/f16.json" || { cat "$TMP/mission.json" "$TMP/f16.json" >&2; fail "settings json, loop"; }
 # No output named at all.
 run_cmd "$TMP/out.txt" "$TMP/err.txt" "$UAVDYN" sim "$base"
 expect_rc 2 "no output"
