@@ -55,9 +55,9 @@ BENCHMARK(BM_BatchStepper1024)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->U
 
 // The baseline: the same aircraft as a plain vector of N Steppers stepped in a C++ loop (N = 1024:
 // BM_BatchStepper1024's). N = 1 to 1024 gives the cost per aircraft-step against the working set
-// (one Stepper holds some 7 KB: the RK4 vectors, the noise engine's 2.5 KB, the flight
-// condition), from one aircraft that stays in the L1 cache, as the ensemble flies it, to 1024
-// (7.5 MB) that the loop streams through every step.
+// (sizeof(Stepper) is 5.2 KB: the RK4 vectors and the flight conditions; the noise stream is one
+// word since session 15, its mt19937_64 was 2.5 KB), from one aircraft that stays in the L1 cache,
+// as the ensemble flies it, to 1024 (5.4 MB) that the loop streams through every step.
 void BM_SteppersLoopN(benchmark::State& state) {
   const Aerosonde& a = aerosonde();
   const long n = state.range(0);
