@@ -9,6 +9,7 @@
 #include "uavdyn/core/error.hpp"
 #include "uavdyn/daveml/units.hpp"
 #include "uavdyn/daveml/variable_lookup.hpp"
+#include "uavdyn/frames/aero_frames.hpp"
 
 namespace uavdyn {
 
@@ -51,6 +52,8 @@ constexpr OutputName kOutputs[] = {
     {DavemlOutput::C_ell, "C_ell", "aeroBodyMomentCoefficient_Roll", ""},
     {DavemlOutput::C_m, "C_m", "aeroBodyMomentCoefficient_Pitch", ""},
     {DavemlOutput::C_n, "C_n", "aeroBodyMomentCoefficient_Yaw", ""},
+    {DavemlOutput::C_D, "C_D", "totalCoefficientOfDrag", ""},
+    {DavemlOutput::C_L, "C_L", "totalCoefficientOfLift", ""},
     {DavemlOutput::F_X, "F_X", "aeroBodyForce_X", "thrustBodyForce_X"},
     {DavemlOutput::F_Y, "F_Y", "aeroBodyForce_Y", "thrustBodyForce_Y"},
     {DavemlOutput::F_Z, "F_Z", "aeroBodyForce_Z", "thrustBodyForce_Z"},
@@ -60,7 +63,7 @@ constexpr OutputName kOutputs[] = {
 };
 static_assert(std::size(kOutputs) == kDavemlOutputCount);
 
-bool is_coefficient(DavemlOutput o) { return o >= DavemlOutput::C_X && o <= DavemlOutput::C_n; }
+bool is_coefficient(DavemlOutput o) { return o >= DavemlOutput::C_X && o <= DavemlOutput::C_L; }
 
 std::atomic<std::uint64_t> next_id{1};
 
@@ -204,11 +207,13 @@ DavemlForces::DavemlForces(const DavemlForcesParams& params, const ReferenceGeom
     }
     const daveml::SiConversion c = daveml::si_conversion_of(v, prefix + ".outputs");
     out_.push_back({slot, o, c.scale, c.offset});
+    wind_axes_ = wind_axes_ || o == DavemlOutput::C_D || o == DavemlOutput::C_L;
   }
   if (out_.empty()) {
     throw ConfigError(fmt::format(
         "{}: the model {} has no output that gives a force, a moment or a coefficient (by the S-119 standard "
-        "names aeroBodyForceCoefficient_X ..., aeroBodyForce_X ..., thrustBodyForce_X ...): map them under "
+        "names aeroBodyForceCoefficient_X ..., totalCoefficientOfDrag, totalCoefficientOfLift, aeroBodyForce_X ..., "
+        "thrustBodyForce_X ...): map them under "
         "{}.outputs",
         prefix, program.file(), prefix));
   }
@@ -323,6 +328,12 @@ Wrench DavemlForces::calc_wrench(const FlightCondition& fc, const Controls& u, c
   Wrench w;
   w.F_B = Vec3(at(DavemlOutput::F_X), at(DavemlOutput::F_Y), at(DavemlOutput::F_Z)) +
           qS * Vec3(at(DavemlOutput::C_X), at(DavemlOutput::C_Y), at(DavemlOutput::C_Z));
+  if (wind_axes_) {
+    // Drag along -x_W (against the relative wind), lift along -z_W (in the plane of symmetry).
+    const AirData& a = fc.air;
+    w.F_B += calc_R_WB(a.cos_alpha, a.sin_alpha, a.cos_beta, a.sin_beta).transpose() *
+             Vec3(-qS * at(DavemlOutput::C_D), 0.0, -qS * at(DavemlOutput::C_L));
+  }
   w.M_B = Vec3(at(DavemlOutput::M_X), at(DavemlOutput::M_Y), at(DavemlOutput::M_Z)) +
           qS * Vec3(geo_.span * at(DavemlOutput::C_ell), geo_.chord * at(DavemlOutput::C_m),
                     geo_.span * at(DavemlOutput::C_n));

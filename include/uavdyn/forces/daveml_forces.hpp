@@ -61,6 +61,9 @@ enum class DavemlOutput : std::uint8_t {
   C_m,
   C_n,  ///< body-axis moment coefficients (-): M_P = qbar S (b C_ell, c C_m, b C_n);
         ///< aeroBodyMomentCoefficient_Roll/Pitch/Yaw
+  C_D,
+  C_L,  ///< drag and lift coefficients (-), in the wind axes: F_B += qbar S R_BW (-C_D, 0, -C_L);
+        ///< totalCoefficientOfDrag, totalCoefficientOfLift (NASA's check-case files)
   F_X,
   F_Y,
   F_Z,  ///< body-axis force (N); aeroBodyForce_X/Y/Z, thrustBodyForce_X/Y/Z
@@ -69,7 +72,7 @@ enum class DavemlOutput : std::uint8_t {
   M_Z,  ///< body-axis moment about P (N m); aeroBodyMoment_Roll/Pitch/Yaw, thrustBodyMoment_Roll/Pitch/Yaw
 };
 /// Number of DavemlOutput enumerators.
-inline constexpr int kDavemlOutputCount = 13;
+inline constexpr int kDavemlOutputCount = 15;
 
 /// Key of a quantity in a vehicle file: "airspeed", "alpha", ..., "throttle", "none".
 std::string_view to_string(DavemlInput v);
@@ -156,6 +159,7 @@ class DavemlForces final : public ForceComponent {
   Vec3 p_BoP_B_;
   ReferenceGeometry geo_;
   std::uint64_t id_;  // unique per component: the key of its thread-local scratch
+  bool wind_axes_ = false;  // C_D or C_L is mapped
 };
 
 }  // namespace uavdyn

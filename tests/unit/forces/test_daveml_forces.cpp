@@ -13,6 +13,7 @@
 #include "allocation_counter.hpp"
 #include "config_error.hpp"
 #include "flight_condition_builder.hpp"
+#include "temp_files.hpp"
 #include "uavdyn/forces/daveml_forces.hpp"
 #include "uavdyn/io/daveml_file.hpp"
 #include "uavdyn/io/scenario.hpp"
@@ -138,6 +139,48 @@ TEST(DavemlForces, MatchesTheStandardNames) {
   EXPECT_EQ(pin["PWR"], DavemlInput::throttle);
   EXPECT_EQ(pin["RMACH"], DavemlInput::mach);
   EXPECT_EQ(prop.name(), "engine");
+}
+
+// Wind-axis coefficients, as NASA's cannonball_aero.dml writes them (totalCoefficientOfDrag and
+// totalCoefficientOfLift, with a body-axis aeroBodyForceCoefficient_Y), here CD = 0.1, CL = 0.5,
+// CY = 0.05. References, from the definitions alone: the drag is the force's component against the
+// relative wind, qbar S CD; the lift is the component perpendicular to it in the plane of symmetry
+// (along the unit vector of x_B-z_B that is perpendicular to the wind's projection, upwards),
+// qbar S CL; the body-axis side force adds qbar S CY along y_B. At alpha = 8 deg, beta = -5 deg.
+TEST(DavemlForces, WindAxisDragAndLiftActAgainstAndAcrossTheRelativeWind) {
+  const std::string dml =
+      "<DAVEfunc xmlns=\"http://daveml.org/2010/DAVEML\">\n<fileHeader name=\"wind-axis test\"/>\n"
+      "<variableDef name=\"totalCoefficientOfLift\" varID=\"CL\" units=\"nd\" initialValue=\"0.5\"><isOutput/>"
+      "</variableDef>\n"
+      "<variableDef name=\"totalCoefficientOfDrag\" varID=\"CD\" units=\"nd\" initialValue=\"0.1\"><isOutput/>"
+      "</variableDef>\n"
+      "<variableDef name=\"aeroBodyForceCoefficient_Y\" varID=\"CY\" units=\"nd\" initialValue=\"0.05\"><isOutput/>"
+      "</variableDef>\n</DAVEfunc>\n";
+  const test::TempFiles files;
+  DavemlForcesParams p;
+  p.model = std::make_shared<const DavemlModel>(load_daveml(files.write("wind.dml", dml)));
+  p.name = "aero";
+  ReferenceGeometry g;
+  g.area = 0.5;
+  g.span = 2.0;
+  g.chord = 0.25;
+  const DavemlForces aero(p, g);
+  EXPECT_EQ(aero.output_variables()[static_cast<int>(DavemlOutput::C_D)], "CD");
+  EXPECT_EQ(aero.output_variables()[static_cast<int>(DavemlOutput::C_L)], "CL");
+  const double alpha = 8.0 * kDeg, beta = -5.0 * kDeg, Va = 30.0;
+  const FlightCondition fc = test::make_flight_condition(Va, alpha, beta, Vec3::Zero(), 0.0, 0.0, 0.0);
+  const Wrench w = aero.calc_wrench(fc, Controls{}, StateVector());
+  const double qS = fc.qbar * g.area;
+  // The relative wind in B (u, v, w) = Va (cos a cos b, sin b, sin a cos b).
+  const Vec3 wind_dir(std::cos(alpha) * std::cos(beta), std::sin(beta), std::sin(alpha) * std::cos(beta));
+  const Vec3 side_force = qS * 0.05 * Vec3::UnitY();
+  const Vec3 F = w.F_B - side_force;
+  EXPECT_NEAR(-F.dot(wind_dir), qS * 0.1, 1e-12 * qS);
+  const Vec3 lift_dir = Vec3(std::sin(alpha), 0.0, -std::cos(alpha));  // in x_B-z_B, _|_ to (cos a, 0, sin a)
+  EXPECT_NEAR(F.dot(lift_dir), qS * 0.5, 1e-12 * qS);
+  EXPECT_NEAR(F.y() * std::cos(beta), qS * 0.1 * -std::sin(beta) * std::cos(beta), 1e-12 * qS);  // drag's y part
+  EXPECT_NEAR((F + qS * 0.1 * wind_dir - qS * 0.5 * lift_dir).norm(), 0.0, 1e-12 * qS);  // nothing else
+  EXPECT_EQ(w.M_B, Vec3::Zero());
 }
 
 TEST(DavemlForces, TheReferencePointMovesTheMomentToTheCg) {
