@@ -133,12 +133,14 @@ RecordValue controller_record(const std::optional<ScenarioController>& controlle
   r.add("set", std::move(set));
   std::vector<Record> commands;
   for (const DavemlCommandStep& c : law.commands) {
-    commands.push_back(Record().add("t_s", c.t_s).add("variable", c.variable).add("value", c.value).add("change", c.change));
+    commands.push_back(
+        Record().add("t_s", c.t_s).add("variable", c.variable).add("value", c.value).add("change", c.change));
   }
   r.add("commands", std::move(commands));
   r.add("track_input", law.track_input.empty() ? RecordValue(RecordNull{}) : RecordValue(law.track_input));
   if (controller->trim) {
-    r.add("trim", Record().add("inputs", std::vector<std::string>{controller->trim->input_a, controller->trim->input_b}));
+    r.add("trim",
+          Record().add("inputs", std::vector<std::string>{controller->trim->input_a, controller->trim->input_b}));
   } else {
     r.add("trim", RecordNull{});
   }
